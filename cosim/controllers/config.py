@@ -1,0 +1,39 @@
+"""Typed controller configs (pure dataclasses, no solver imports)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import FieldError
+
+
+@dataclass(frozen=True)
+class MPCConfig:
+    """LTV-MPC toward the point d_safe behind the target (paper Sec. III-A)."""
+
+    horizon_steps: int = 10
+    dt_s: float = 0.1
+    safe_distance_gain_per_mps: float = 0.2  # w1: d_safe = L (1 + w1 v_ref)
+    heading_blend: float = 0.5  # w2: D = w2 d_safe (h_ego + h_ref)
+    position_weight: float = 1.0
+    yaw_weight: float = 1.0
+    velocity_weight: float = 2.0  # w3 in the cost
+    steer_rate_weight: float = 2.0
+    throttle_rate_weight: float = 0.1
+    max_steer_rate_per_s: float = 4.0  # |Δsteer| per second, in units of full lock
+    sqp_iterations: int = 1
+    trust_region_yaw_rad: float = 0.5
+
+    def __post_init__(self):
+        if self.horizon_steps < 1:
+            raise FieldError("horizon_steps", f"must be >= 1, got {self.horizon_steps}")
+        if self.dt_s <= 0:
+            raise FieldError("dt_s", f"must be > 0, got {self.dt_s}")
+        if self.sqp_iterations < 1:
+            raise FieldError("sqp_iterations", f"must be >= 1, got {self.sqp_iterations}")
+        for name in ("position_weight", "yaw_weight", "velocity_weight", "steer_rate_weight",
+                     "throttle_rate_weight", "safe_distance_gain_per_mps", "heading_blend"):
+            if getattr(self, name) < 0:
+                raise FieldError(name, f"must be >= 0, got {getattr(self, name)}")
+        if self.max_steer_rate_per_s <= 0:
+            raise FieldError("max_steer_rate_per_s", f"must be > 0, got {self.max_steer_rate_per_s}")

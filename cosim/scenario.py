@@ -1,0 +1,413 @@
+"""Scenario files: frozen, typed config objects with units in their names, loaded from YAML at the edge.
+
+Every dataclass validates itself in __post_init__ (raising FieldError with its own field name); the
+loader adds the dotted path, rejects unknown keys with the nearest valid key, and checks types.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal, Union
+
+import yaml
+
+from .controllers.config import MPCConfig
+from .ego import BicycleParams, PaperModelParams
+from .errors import FieldError, ScenarioError
+
+
+@dataclass(frozen=True)
+class BrakeEvent:
+    """The target brakes hard at `at_s`, stays stopped for `hold_s`, then resumes."""
+
+    at_s: float
+    decel_mps2: float = 8.0
+    hold_s: float = 2.0
+
+    def __post_init__(self):
+        if self.at_s < 0:
+            raise FieldError("at_s", f"must be >= 0, got {self.at_s}")
+        if self.decel_mps2 <= 0:
+            raise FieldError("decel_mps2", f"must be > 0, got {self.decel_mps2}")
+        if self.hold_s < 0:
+            raise FieldError("hold_s", f"must be >= 0, got {self.hold_s}")
+
+
+@dataclass(frozen=True)
+class TargetConfig:
+    route: Union[Literal["random"], tuple[str, ...]] = "random"
+    speed_factor: float = 0.6  # released code: 40 % below the speed limit
+    length_m: float = 4.7
+    width_m: float = 1.9
+    max_accel_mps2: float = 2.6
+    max_decel_mps2: float = 9.0
+    obey_red_lights: bool = True  # the released evaluation forces them green for the target
+    brakes: tuple[BrakeEvent, ...] = ()
+
+    def __post_init__(self):
+        if self.route != "random" and len(self.route) == 0:
+            raise FieldError("route", "must be 'random' or a non-empty list of edge ids")
+        if not 0 < self.speed_factor <= 2:
+            raise FieldError("speed_factor", f"must be in (0, 2], got {self.speed_factor}")
+        for name in ("length_m", "width_m", "max_accel_mps2", "max_decel_mps2"):
+            if getattr(self, name) <= 0:
+                raise FieldError(name, f"must be > 0, got {getattr(self, name)}")
+
+
+@dataclass(frozen=True)
+class TrafficConfig:
+    vehicles_per_hour: float = 0.0
+    speed_factor: float = 1.0
+
+    def __post_init__(self):
+        if self.vehicles_per_hour < 0:
+            raise FieldError("vehicles_per_hour", f"must be >= 0, got {self.vehicles_per_hour}")
+        if self.speed_factor <= 0:
+            raise FieldError("speed_factor", f"must be > 0, got {self.speed_factor}")
+
+
+@dataclass(frozen=True)
+class EgoConfig:
+    model: Literal["paper", "bicycle"] = "paper"
+    initial_gap_m: float = 10.0  # bumper-to-bumper, behind the target on its first lane
+    width_m: float = 1.9
+    paper: PaperModelParams = PaperModelParams()
+    bicycle: BicycleParams = BicycleParams()
+
+    def __post_init__(self):
+        if self.initial_gap_m <= 0:
+            raise FieldError("initial_gap_m", f"must be > 0, got {self.initial_gap_m}")
+        if self.width_m <= 0:
+            raise FieldError("width_m", f"must be > 0, got {self.width_m}")
+
+    @property
+    def params(self):
+        return self.paper if self.model == "paper" else self.bicycle
+
+    @property
+    def length_m(self) -> float:
+        return self.params.length_m
+
+    @property
+    def mass_kg(self) -> float:
+        return self.params.mass_kg
+
+
+@dataclass(frozen=True)
+class PolicyConfig:
+    """A learned controller (arrives with the learning issue)."""
+
+    checkpoint: str = ""
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    type: Literal["mpc", "policy"] = "mpc"
+    perception: Literal["ground_truth"] = "ground_truth"
+    mpc: MPCConfig = MPCConfig()
+    policy: PolicyConfig = PolicyConfig()
+
+    def __post_init__(self):
+        if self.type == "policy" and not self.policy.checkpoint:
+            raise FieldError("policy.checkpoint", "controller.type 'policy' needs a checkpoint path")
+
+
+@dataclass(frozen=True)
+class PerturbationConfig:
+    """Impulses of ±2·level·m_ego along a random world axis when frame % period ∈ [start, start+duration)."""
+
+    level: float = 0.0
+    period_frames: int = 40
+    duration_frames: int = 3
+    start_frame: int = 30
+
+    def __post_init__(self):
+        if not 0 <= self.level <= 5:
+            raise FieldError("level", f"must be in [0, 5], got {self.level}")
+        if self.period_frames < 1:
+            raise FieldError("period_frames", f"must be >= 1, got {self.period_frames}")
+        if not 0 <= self.duration_frames <= self.period_frames:
+            raise FieldError("duration_frames", f"must be in [0, period_frames], got {self.duration_frames}")
+        if not 0 <= self.start_frame < self.period_frames:
+            raise FieldError("start_frame", f"must be in [0, period_frames), got {self.start_frame}")
+
+    def active(self, frame: int) -> bool:
+        phase = frame % self.period_frames
+        return self.level > 0 and self.start_frame <= phase < self.start_frame + self.duration_frames
+
+
+@dataclass(frozen=True)
+class MetricsConfig:
+    """The released code's 'lost' rule: ends the episode at the third lost frame."""
+
+    lost_distance_m: float = 30.0
+    lost_ego_speed_mps: float = 0.3
+    lost_target_speed_mps: float = 1.0
+    max_lost_frames: int = 3
+
+    def __post_init__(self):
+        if self.lost_distance_m <= 0:
+            raise FieldError("lost_distance_m", f"must be > 0, got {self.lost_distance_m}")
+        if self.max_lost_frames < 1:
+            raise FieldError("max_lost_frames", f"must be >= 1, got {self.max_lost_frames}")
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    """First-person camera on the ego (defaults: the released data-collection camera)."""
+
+    enabled: bool = False
+    width_px: int = 1200
+    height_px: int = 352
+    fov_deg: float = 130.0
+    mount_height_m: float = 2.3
+    mount_forward_m: float = 0.0
+    log_every_frames: int = 0  # 0: keep no frames in the episode log
+
+    def __post_init__(self):
+        if self.width_px < 8 or self.height_px < 8:
+            raise FieldError("width_px", f"image must be at least 8x8 px, got {self.width_px}x{self.height_px}")
+        if not 1 <= self.fov_deg < 179:
+            raise FieldError("fov_deg", f"must be in [1, 179), got {self.fov_deg}")
+        if self.log_every_frames < 0:
+            raise FieldError("log_every_frames", f"must be >= 0, got {self.log_every_frames}")
+
+
+@dataclass(frozen=True)
+class SensorsConfig:
+    camera: CameraConfig = CameraConfig()
+
+
+@dataclass(frozen=True)
+class OutputConfig:
+    dir: str = ""  # empty: runs/<name> under the current directory
+    video: bool = False
+    plot: bool = True
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    network: str  # built-in name, path to a .net.xml (relative to the YAML), or sumo:<folder>
+    seed: int = 0
+    duration_s: float = 100.0
+    step_s: float = 0.1
+    target: TargetConfig = TargetConfig()
+    traffic: TrafficConfig = TrafficConfig()
+    ego: EgoConfig = EgoConfig()
+    controller: ControllerConfig = ControllerConfig()
+    perturbation: PerturbationConfig = PerturbationConfig()
+    metrics: MetricsConfig = MetricsConfig()
+    sensors: SensorsConfig = SensorsConfig()
+    output: OutputConfig = OutputConfig()
+    source: str = field(default="", compare=False)  # the YAML file it came from, for messages
+
+    def __post_init__(self):
+        if not self.name or any(c in self.name for c in "/\\\0"):
+            raise FieldError("name", f"must be a non-empty name without slashes, got {self.name!r}")
+        if not self.network:
+            raise FieldError("network", "must name a network")
+        if self.seed < 0 or self.seed >= 2**31:
+            raise FieldError("seed", f"must be in [0, 2^31), got {self.seed}")
+        if self.step_s <= 0:
+            raise FieldError("step_s", f"must be > 0, got {self.step_s}")
+        if self.duration_s <= 0:
+            raise FieldError("duration_s", f"must be > 0, got {self.duration_s}")
+        if self.duration_s < self.step_s:
+            raise FieldError("duration_s", f"{self.duration_s} is shorter than one step ({self.step_s} s)")
+        for i, brake in enumerate(self.target.brakes):
+            if brake.at_s > self.duration_s:
+                raise FieldError(f"target.brakes[{i}].at_s", f"{brake.at_s} is after duration_s {self.duration_s}")
+
+    @property
+    def n_steps(self) -> int:
+        return int(round(self.duration_s / self.step_s))
+
+    def to_dict(self) -> dict:
+        data = dataclasses.asdict(self)
+        data.pop("source")
+        return _plain(data)
+
+
+def _plain(value):
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+# --------------------------------------------------------------------------------------------- loading
+
+def load_scenario(path: str | Path, overrides: typing.Sequence[str] | typing.Mapping[str, Any] = ()) -> Scenario:
+    """Read a scenario YAML, apply `a.b=value` overrides, resolve relative paths, validate."""
+    path = Path(path)
+    if not path.is_file():
+        raise ScenarioError(f"{path}: scenario file not found")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
+        problem = getattr(exc, "problem", None) or "invalid YAML"
+        raise ScenarioError(f"{path}: malformed YAML{where}: {problem}") from None
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{path}: not a text file") from None
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{path}: expected a mapping of scenario keys at the top level")
+    data = apply_overrides(data, overrides)
+    data = _resolve_paths(data, path.parent)
+    data.setdefault("source", str(path))
+    return scenario_from_dict(data, source=str(path))
+
+
+def scenario_from_dict(data: dict, source: str = "<dict>") -> Scenario:
+    try:
+        return _build(Scenario, data, "")
+    except FieldError as exc:
+        raise ScenarioError(f"{source}: {exc}") from None
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    key, sep, raw = text.partition("=")
+    if not sep or not key.strip():
+        raise ScenarioError(f"--set {text!r}: expected KEY=VALUE, e.g. --set target.speed_factor=0.5")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else ""
+    except yaml.YAMLError:
+        value = raw
+    return key.strip(), value
+
+
+def apply_overrides(data: dict, overrides) -> dict:
+    """Return a copy of data with dotted-key overrides set (values parsed as YAML scalars)."""
+    import copy
+
+    data = copy.deepcopy(data)
+    items = overrides.items() if isinstance(overrides, typing.Mapping) else (parse_override(o) for o in overrides)
+    for key, value in items:
+        node = data
+        parts = key.split(".")
+        for i, part in enumerate(parts[:-1]):
+            child = node.get(part)
+            if child is None:
+                child = node[part] = {}
+            if not isinstance(child, dict):
+                raise ScenarioError(f"--set {key}: {'.'.join(parts[:i + 1])} is not a mapping")
+            node = child
+        node[parts[-1]] = value
+    return data
+
+
+def _looks_like_path(value: str) -> bool:
+    return value.endswith(".xml") or value.endswith(".xml.gz") or "/" in value or value.startswith(".")
+
+
+def _resolve_paths(data: dict, base: Path) -> dict:
+    net = data.get("network")
+    if isinstance(net, str) and not net.startswith("sumo:") and _looks_like_path(net):
+        data["network"] = str((base / net).resolve())
+    out = data.get("output")
+    if isinstance(out, dict) and isinstance(out.get("dir"), str) and out["dir"]:
+        out["dir"] = str((base / out["dir"]).resolve())
+    ctrl = data.get("controller")
+    if isinstance(ctrl, dict) and isinstance(ctrl.get("policy"), dict):
+        ckpt = ctrl["policy"].get("checkpoint")
+        if isinstance(ckpt, str) and ckpt:
+            ctrl["policy"]["checkpoint"] = str((base / ckpt).resolve())
+    return data
+
+
+def _type_name(tp) -> str:
+    origin = typing.get_origin(tp)
+    if origin is Literal:
+        return " or ".join(repr(a) for a in typing.get_args(tp))
+    if origin in (Union, types.UnionType):
+        return " or ".join(_type_name(a) for a in typing.get_args(tp))
+    if origin is tuple:
+        return f"a list of {_type_name(typing.get_args(tp)[0])}"
+    if dataclasses.is_dataclass(tp):
+        return "a mapping"
+    return {float: "a number", int: "an integer", str: "a string", bool: "true or false"}.get(tp, str(tp))
+
+
+class _Mismatch(Exception):
+    pass
+
+
+def _convert(tp, value, path: str):
+    origin = typing.get_origin(tp)
+    if dataclasses.is_dataclass(tp):
+        if not isinstance(value, dict):
+            raise _Mismatch
+        return _build(tp, value, f"{path}.")
+    if origin is Literal:
+        if value not in typing.get_args(tp):
+            raise _Mismatch
+        return value
+    if origin in (Union, types.UnionType):
+        for arg in typing.get_args(tp):
+            try:
+                return _convert(arg, value, path)
+            except _Mismatch:
+                continue
+        raise _Mismatch
+    if origin is tuple:
+        if not isinstance(value, (list, tuple)):
+            raise _Mismatch
+        (item_tp, *_rest) = typing.get_args(tp)
+        return tuple(_convert_checked(item_tp, v, f"{path}[{i}]") for i, v in enumerate(value))
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise _Mismatch
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise _Mismatch
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise _Mismatch
+        if value != value or value in (float("inf"), float("-inf")):
+            raise _Mismatch
+        return float(value)
+    if tp is str:
+        if not isinstance(value, str):
+            raise _Mismatch
+        return value
+    raise TypeError(f"unsupported config type {tp}")
+
+
+def _convert_checked(tp, value, path: str):
+    try:
+        return _convert(tp, value, path)
+    except _Mismatch:
+        raise FieldError(path, f"expected {_type_name(tp)}, got {value!r}") from None
+
+
+def _build(cls, data: dict, prefix: str):
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    kwargs = {}
+    for key, value in data.items():
+        dotted = f"{prefix}{key}"
+        if key not in fields:
+            close = difflib.get_close_matches(str(key), [k for k in fields if k != "source"], n=1, cutoff=0.5)
+            hint = f"; did you mean '{prefix}{close[0]}'?" if close else f"; valid keys: {', '.join(k for k in fields if k != 'source')}"
+            raise FieldError(dotted, f"unknown key{hint}")
+        kwargs[key] = _convert_checked(hints[key], value, dotted)
+    missing = [name for name, f in fields.items() if name not in kwargs
+               and f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
+    if missing:
+        raise FieldError(f"{prefix}{missing[0]}", "required key is missing")
+    try:
+        return cls(**kwargs)
+    except FieldError as exc:
+        if exc.field.startswith(prefix):
+            raise
+        raise FieldError(f"{prefix}{exc.field}", exc.detail) from None
