@@ -166,8 +166,19 @@ class CameraConfig:
     height_px: int = 352
     fov_deg: float = 130.0
     mount_height_m: float = 2.3
-    mount_forward_m: float = 0.0
+    mount_forward_m: float = 0.0  # from the ego's footprint centre
     log_every_frames: int = 0  # 0: keep no frames in the episode log
+    pitch_deg: float = 0.0  # positive looks down
+    stereo_baseline_m: float = 0.5  # stereo_right sits this far to the right of stereo_left (= main)
+    rig_lateral_m: float = 0.5  # the three-camera rig: left/right cameras this far from centre
+    policy_width_px: int = 128  # the policy camera renders the paper's crop directly at this size
+    policy_height_px: int = 128
+    # centre crop of the main image the policy camera covers; 0: the paper's proportions
+    # (600 x 350 of 1200 x 352, i.e. half the width and 350/352 of the height)
+    policy_crop_width_px: int = 0
+    policy_crop_height_px: int = 0
+    draw_distance_m: float = 300.0  # far clip plane; scenery tiles beyond it are not drawn
+    bonnet: bool = False  # draw the ego's own bonnet in its cameras
 
     def __post_init__(self):
         if self.width_px < 8 or self.height_px < 8:
@@ -176,6 +187,28 @@ class CameraConfig:
             raise FieldError("fov_deg", f"must be in [1, 179), got {self.fov_deg}")
         if self.log_every_frames < 0:
             raise FieldError("log_every_frames", f"must be >= 0, got {self.log_every_frames}")
+        if not -60.0 <= self.pitch_deg <= 60.0:
+            raise FieldError("pitch_deg", f"must be in [-60, 60], got {self.pitch_deg}")
+        if self.stereo_baseline_m <= 0:
+            raise FieldError("stereo_baseline_m", f"must be > 0, got {self.stereo_baseline_m}")
+        if self.rig_lateral_m <= 0:
+            raise FieldError("rig_lateral_m", f"must be > 0, got {self.rig_lateral_m}")
+        if self.policy_width_px < 8 or self.policy_height_px < 8:
+            raise FieldError("policy_width_px", "policy image must be at least 8x8 px, got "
+                             f"{self.policy_width_px}x{self.policy_height_px}")
+        if not (0 <= self.policy_crop_width_px <= self.width_px
+                and 0 <= self.policy_crop_height_px <= self.height_px):
+            raise FieldError("policy_crop_width_px", f"crop {self.policy_crop_width_px}x"
+                             f"{self.policy_crop_height_px} must fit the {self.width_px}x{self.height_px} image")
+        if self.draw_distance_m < 10:
+            raise FieldError("draw_distance_m", f"must be >= 10, got {self.draw_distance_m}")
+
+    @property
+    def policy_crop_px(self) -> tuple[int, int]:
+        """(width, height) of the main-image crop the policy camera sees."""
+        w = self.policy_crop_width_px or max(1, round(self.width_px * 600 / 1200))
+        h = self.policy_crop_height_px or max(1, round(self.height_px * 350 / 352))
+        return w, h
 
 
 @dataclass(frozen=True)

@@ -15,14 +15,18 @@ class MPCConfig:
     dt_s: float = 0.1
     safe_distance_gain_per_mps: float = 0.2  # w1: d_safe = L (1 + w1 v_ref)
     heading_blend: float = 0.5  # w2: D = w2 d_safe (h_ego + h_ref)
+    safe_distance_length_m: float = 0.0  # L in d_safe; 0 means the ego model's length
     position_weight: float = 1.0
+    range_weight: float = 1.0  # released code's (|p_ref - p| - d_safe)^2, linearised along the line of sight
     yaw_weight: float = 1.0
     velocity_weight: float = 2.0  # w3 in the cost
     steer_rate_weight: float = 2.0
     throttle_rate_weight: float = 0.1
     max_steer_rate_per_s: float = 4.0  # |Δsteer| per second, in units of full lock
     sqp_iterations: int = 1
-    trust_region_yaw_rad: float = 0.5
+    cold_start_sqp_iterations: int = 3  # without a previous plan to linearise around
+    trust_region_yaw_rad: float = 0.5  # |yaw - linearisation yaw| bound; 0 disables
+    fallback_brake_fraction: float = 0.5  # of full brake, when no plan is left (models with a brake)
 
     def __post_init__(self):
         if self.horizon_steps < 1:
@@ -31,9 +35,14 @@ class MPCConfig:
             raise FieldError("dt_s", f"must be > 0, got {self.dt_s}")
         if self.sqp_iterations < 1:
             raise FieldError("sqp_iterations", f"must be >= 1, got {self.sqp_iterations}")
-        for name in ("position_weight", "yaw_weight", "velocity_weight", "steer_rate_weight",
-                     "throttle_rate_weight", "safe_distance_gain_per_mps", "heading_blend"):
+        if self.cold_start_sqp_iterations < 1:
+            raise FieldError("cold_start_sqp_iterations", f"must be >= 1, got {self.cold_start_sqp_iterations}")
+        for name in ("position_weight", "range_weight", "yaw_weight", "velocity_weight", "steer_rate_weight",
+                     "throttle_rate_weight", "safe_distance_gain_per_mps", "heading_blend",
+                     "safe_distance_length_m", "trust_region_yaw_rad"):
             if getattr(self, name) < 0:
                 raise FieldError(name, f"must be >= 0, got {getattr(self, name)}")
+        if not 0 <= self.fallback_brake_fraction <= 1:
+            raise FieldError("fallback_brake_fraction", f"must be in [0, 1], got {self.fallback_brake_fraction}")
         if self.max_steer_rate_per_s <= 0:
             raise FieldError("max_steer_rate_per_s", f"must be > 0, got {self.max_steer_rate_per_s}")

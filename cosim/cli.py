@@ -1,0 +1,133 @@
+"""The `cosim` command: a thin layer over the Python API. Exit codes: 0 ok, 1 internal error, 2 bad input."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import sys
+from pathlib import Path
+
+from .errors import CosimError, UserError
+
+log = logging.getLogger("cosim")
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="cosim", description="Vehicle-pursuit co-simulation (SUMO + own ego + MPC)")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("run", help="run one scenario and write its outputs")
+    r.add_argument("scenario", type=Path)
+    r.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a scenario key, e.g. --set seed=3 --set target.speed_factor=0.5")
+    r.add_argument("--out", type=Path, default=None, help="output directory (default: output.dir or runs/<name>)")
+    r.add_argument("--video", action="store_true", help="also write an MP4 (camera beside a top-down map)")
+    r.add_argument("--no-progress", action="store_true")
+
+    sub.add_parser("networks", help="list the available networks")
+
+    rd = sub.add_parser("render", help="render the ego camera at one moment of a scenario")
+    rd.add_argument("scenario", type=Path)
+    rd.add_argument("--at", type=float, required=True, metavar="SECONDS")
+    rd.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    rd.add_argument("--out", type=Path, default=None)
+
+    b = sub.add_parser("bench", help="benchmarks printing one JSON line")
+    b.add_argument("what", choices=["mpc", "render", "batch"])
+    b.add_argument("--json", action="store_true", help="print JSON (the default; kept for scripts)")
+    b.add_argument("--steps", type=int, default=300)
+    b.add_argument("--network", default="roundabout")
+
+    bt = sub.add_parser("batch", help="run a suite of episodes")
+    bt.add_argument("suite", type=Path)
+    bt.add_argument("--workers", type=int, default=1)
+    bt.add_argument("--backend", choices=["local", "ray"], default="local")
+    bt.add_argument("--ray-address", default=None)
+    bt.add_argument("--out", type=Path, default=None)
+    bt.add_argument("--no-progress", action="store_true")
+    return p
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    logging.basicConfig(level=os.environ.get("COSIM_LOG_LEVEL", "WARNING"), format="%(levelname)s %(name)s: %(message)s")
+    try:
+        return _dispatch(args)
+    except UserError as exc:
+        print(f"cosim: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cosim: interrupted", file=sys.stderr)
+        return 130
+    except CosimError as exc:
+        print(f"cosim: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except Exception as exc:  # internal error: one line, traceback only on request
+        if os.environ.get("COSIM_DEBUG"):
+            raise
+        print(f"cosim: internal error: {type(exc).__name__}: {exc} (set COSIM_DEBUG=1 for a traceback)",
+              file=sys.stderr)
+        return 1
+
+
+def _dispatch(args) -> int:
+    if args.command == "run":
+        return _cmd_run(args)
+    if args.command == "networks":
+        from .networks import format_network_table, list_networks, network_stats
+
+        print(format_network_table([network_stats(ref.path, name=ref.name) for ref in list_networks()]))
+        return 0
+    if args.command == "render":
+        return _cmd_render(args)
+    if args.command == "bench":
+        return _cmd_bench(args)
+    if args.command == "batch":
+        from .batch import run_batch_cli
+
+        return run_batch_cli(args)
+    raise AssertionError(args.command)
+
+
+def _cmd_run(args) -> int:
+    from .runner import default_out_dir, run
+    from .scenario import load_scenario
+
+    overrides = list(args.overrides)
+    if args.video:
+        overrides.append("output.video=true")
+    scenario = load_scenario(args.scenario, overrides)
+    out = args.out or default_out_dir(scenario)
+    result = run(scenario, out, progress=not args.no_progress and sys.stderr.isatty())
+    s = result.summary
+    print(json.dumps({k: s[k] for k in ("status", "route_completion", "route_completion_distance",
+                                         "infraction_score", "driving_score", "mte", "cd", "collisions",
+                                         "lane_invasions", "mpc_failures", "seed") if k in s}))
+    print(f"wrote {Path(out).resolve()}", file=sys.stderr)
+    return 0
+
+
+def _cmd_render(args) -> int:
+    from .scenario import load_scenario
+    from .sensors import render_moment
+
+    scenario = load_scenario(args.scenario, list(args.overrides))
+    out = args.out or Path("renders") / scenario.name
+    for path in render_moment(scenario, args.at, out):
+        print(path)
+    return 0
+
+
+def _cmd_bench(args) -> int:
+    from . import bench
+
+    fn = {"mpc": bench.bench_mpc, "render": bench.bench_render, "batch": bench.bench_batch}[args.what]
+    result = fn(steps=args.steps, network=args.network)
+    print(json.dumps(result, sort_keys=True))
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,290 @@
+"""Per-frame infraction detection for one vehicle (the ego, or the target for relative counts).
+
+`InfractionMonitor(roadmap).update(frame, subject, others, tls_states)` returns what happened this
+frame and accumulates `.counts` and `.events`. Semantics (all rising-edge, so a state that lasts
+many frames is counted once):
+
+- collisions_vehicle: the subject's footprint overlaps another vehicle's (separating-axis test).
+  Counted once per other actor id for the whole run, as in the released code.
+- offroad: the footprint leaves the drivable area (passenger lanes, internal lanes and junction
+  polygons) grown by `offroad_tolerance_m`. One count per excursion; re-arms once it is back on.
+- collisions_static: the footprint *centre* is more than `static_depth_m` outside the drivable
+  area, i.e. the car has gone through the kerb into the static world (there is no 3-D world to
+  collide with). One count per excursion, counted independently of offroad (an excursion that
+  goes that deep increments both).
+- lane_invasions: the footprint starts touching a marking line (divider, road edge or centre
+  line). Markings that continue each other across a small node gap (`RoadMap.marking_continuity`)
+  form one chain, and the rising edge is per chain, so riding along a line counts once. Contacts
+  with the first `divider_exit_grace_m` of a lane divider that starts at a real junction exit are
+  ignored: cars coming out of a turn onto a multi-lane edge clip the divider tip, which is noise.
+- red_lights: the footprint centre crosses the stop line of a signalised incoming lane, moving
+  forward along it, while that lane's links are red ('r'/'R'). The links considered are the one
+  whose internal (via) lane the subject is on (its `lane_id`, else the internal lanes containing
+  its centre); if several are still possible and they disagree, the decision waits until the
+  subject's position singles them out (states as of the crossing frame), and is dropped if it never
+  does. A lane whose signal state is unknown is never red. Counted per crossing.
+
+A subject starting the run off-road or overlapping someone counts on the first frame.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping, Optional, Sequence
+
+from .errors import FieldError
+from .roadmap import RoadMap, box_polygon
+from .world import VehicleState
+
+RED_STATES = frozenset("rR")
+
+
+@dataclass(frozen=True)
+class InfractionSettings:
+    offroad_tolerance_m: float = 0.3
+    static_depth_m: float = 1.0
+    divider_exit_grace_m: float = 2.0
+    marking_chain_gap_m: float = 4.0
+    marking_roles: tuple[str, ...] = ("lane_divider", "road_edge", "centre_line")
+
+    def __post_init__(self):
+        for name in ("offroad_tolerance_m", "static_depth_m", "divider_exit_grace_m", "marking_chain_gap_m"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
+                raise FieldError(name, f"must be a finite number >= 0, got {value!r}")
+        unknown = set(self.marking_roles) - {"lane_divider", "road_edge", "centre_line"}
+        if unknown:
+            raise FieldError("marking_roles", f"unknown roles {sorted(unknown)}")
+
+
+@dataclass(frozen=True)
+class InfractionCounts:
+    collisions_vehicle: int = 0
+    collisions_static: int = 0
+    offroad: int = 0
+    red_lights: int = 0
+    lane_invasions: int = 0
+
+    @property
+    def collisions(self) -> int:
+        return self.collisions_vehicle + self.collisions_static
+
+    def minus(self, other: "InfractionCounts") -> "InfractionCounts":
+        """Relative counts (self - other), floored at 0 per kind, as the released metric does."""
+        return InfractionCounts(**{k: max(0, getattr(self, k) - getattr(other, k)) for k in _COUNT_FIELDS})
+
+    def plus(self, events: "InfractionEvents") -> "InfractionCounts":
+        return InfractionCounts(
+            collisions_vehicle=self.collisions_vehicle + len(events.collided_with),
+            collisions_static=self.collisions_static + int(events.collision_static),
+            offroad=self.offroad + int(events.went_offroad),
+            red_lights=self.red_lights + len(events.red_lights),
+            lane_invasions=self.lane_invasions + len(events.lane_invasions),
+        )
+
+
+_COUNT_FIELDS = ("collisions_vehicle", "collisions_static", "offroad", "red_lights", "lane_invasions")
+
+
+@dataclass(frozen=True)
+class InfractionEvents:
+    """What started this frame, plus the current contact state."""
+
+    frame: int
+    collided_with: tuple[str, ...] = ()  # new actor ids this frame
+    collision_static: bool = False
+    went_offroad: bool = False
+    red_lights: tuple[str, ...] = ()  # incoming lane ids whose red stop line was crossed
+    lane_invasions: tuple[str, ...] = ()  # marking ids newly touched (one per chain)
+    on_road: bool = True
+    touching_markings: frozenset = frozenset()
+
+    @property
+    def any(self) -> bool:
+        return bool(self.collided_with or self.collision_static or self.went_offroad
+                    or self.red_lights or self.lane_invasions)
+
+
+@dataclass(frozen=True)
+class InfractionEvent:
+    frame: int
+    kind: str  # "collision_vehicle" | "collision_static" | "offroad" | "red_light" | "lane_invasion"
+    detail: str
+
+
+@dataclass
+class _PendingRedLight:
+    lane_id: str
+    red_by_link: dict  # candidate link (its via lane id, else to-lane id) -> was red at the crossing
+    lanes_of_link: dict  # same keys -> internal lanes the link drives through
+
+
+class InfractionMonitor:
+    """Tracks one subject vehicle; role-agnostic (use one monitor for the ego, one for the target)."""
+
+    def __init__(self, roadmap: RoadMap, settings: Optional[InfractionSettings] = None):
+        self.roadmap = roadmap
+        self.settings = settings or InfractionSettings()
+        self.counts = InfractionCounts()
+        self.events: list[InfractionEvent] = []
+        self._collided: set[str] = set()
+        self._was_offroad = False
+        self._was_deep_offroad = False
+        self._prev_chains: set[int] = set()
+        self._prev_xy: Optional[tuple[float, float]] = None
+        self._pending: Optional[_PendingRedLight] = None
+        self._continuity = roadmap.marking_continuity(self.settings.marking_chain_gap_m)
+        self._roles = frozenset(self.settings.marking_roles)
+        self._grace_lines: dict[int, object] = {}
+        roadmap.drivable_buffered(self.settings.offroad_tolerance_m)  # build caches up front
+        roadmap.drivable_buffered(self.settings.static_depth_m)
+
+    # ------------------------------------------------------------------ main entry
+    def update(self, frame: int, subject: VehicleState, others: Sequence[VehicleState] = (),
+               tls_states: Optional[Mapping[str, str]] = None) -> InfractionEvents:
+        import shapely
+
+        s = self.settings
+        rm = self.roadmap
+        footprint = box_polygon(subject.box())
+
+        collided = tuple(self._new_collisions(subject, others))
+
+        off = not bool(shapely.contains(rm.drivable_buffered(s.offroad_tolerance_m), footprint))
+        went_offroad = off and not self._was_offroad
+        self._was_offroad = off
+
+        centre = shapely.Point(subject.x, subject.y)
+        deep = not bool(shapely.contains(rm.drivable_buffered(s.static_depth_m), centre))
+        static_hit = deep and not self._was_deep_offroad
+        self._was_deep_offroad = deep
+
+        touching_ids, invasions = self._lane_invasions(footprint)
+        red = tuple(self._red_lights(subject, tls_states or {}))
+        self._prev_xy = (subject.x, subject.y)
+
+        ev = InfractionEvents(frame=frame, collided_with=collided, collision_static=static_hit,
+                              went_offroad=went_offroad, red_lights=red, lane_invasions=invasions,
+                              on_road=not off, touching_markings=frozenset(touching_ids))
+        if ev.any:
+            self.counts = self.counts.plus(ev)
+            self._log(ev)
+        return ev
+
+    def reset(self) -> None:
+        self.__init__(self.roadmap, self.settings)
+
+    # ------------------------------------------------------------------ parts
+    def _new_collisions(self, subject: VehicleState, others: Sequence[VehicleState]):
+        box = subject.box()
+        reach = 0.5 * math.hypot(subject.length_m, subject.width_m)
+        for other in others:
+            if other.id == subject.id or other.id in self._collided:
+                continue
+            # cheap circle rejection before the separating-axis test
+            if math.hypot(other.x - subject.x, other.y - subject.y) > reach + 0.5 * math.hypot(other.length_m, other.width_m):
+                continue
+            if box.overlaps(other.box()):
+                self._collided.add(other.id)
+                yield other.id
+
+    def _lane_invasions(self, footprint) -> tuple[list[str], tuple[str, ...]]:
+        rm = self.roadmap
+        chain_of = self._continuity.chain_of
+        touching: list[str] = []
+        chains: dict[int, str] = {}
+        for i in rm.markings_touching_geometry(footprint):
+            m = rm.markings[i]
+            if m.role not in self._roles:
+                continue
+            if m.role == "lane_divider" and self.settings.divider_exit_grace_m > 0.0:
+                trimmed = self._graced_line(i)
+                if trimmed is None or not trimmed.intersects(footprint):
+                    continue
+            touching.append(m.id)
+            chains.setdefault(chain_of[m.id], m.id)
+        new = tuple(mid for chain, mid in sorted(chains.items()) if chain not in self._prev_chains)
+        self._prev_chains = set(chains)
+        return touching, new
+
+    def _graced_line(self, index: int):
+        """The divider minus its first `divider_exit_grace_m` if it starts at a junction exit."""
+        if index in self._grace_lines:
+            return self._grace_lines[index]
+        from shapely.ops import substring
+
+        line = self.roadmap.marking_line(index)
+        m = self.roadmap.markings[index]
+        grace = self.settings.divider_exit_grace_m
+        if m.id in self._continuity.linked_start:
+            trimmed = line  # continues another divider: not a junction exit
+        elif line.length <= grace:
+            trimmed = None
+        else:
+            trimmed = substring(line, grace, line.length)
+        self._grace_lines[index] = trimmed
+        return trimmed
+
+    def _red_lights(self, subject: VehicleState, tls_states: Mapping[str, str]):
+        rm = self.roadmap
+        if self._pending is not None:
+            pending = self._pending
+            verdict = self._resolve(pending, subject)
+            if verdict is not None:
+                self._pending = None
+                if verdict:
+                    yield pending.lane_id
+        if self._prev_xy is None:
+            return
+        x0, y0 = self._prev_xy
+        for lane_id in rm.stop_lines_crossed(x0, y0, subject.x, subject.y):
+            red_by_link: dict[str, bool] = {}
+            lanes_of_link: dict[str, frozenset] = {}
+            for link in rm.tls_links.get(lane_id, []):
+                key = link.via_lane_id or link.to_lane_id
+                red_by_link[key] = red_by_link.get(key, True) and _is_red(tls_states, link.tls_id, link.link_index)
+                lanes_of_link[key] = frozenset(link.via_chain or (key,))
+            if not red_by_link:
+                continue
+            pending = _PendingRedLight(lane_id, red_by_link, lanes_of_link)
+            verdict = self._resolve(pending, subject, at_crossing=True)
+            if verdict is None:
+                self._pending = pending
+            elif verdict:
+                yield lane_id
+
+    def _resolve(self, pending: _PendingRedLight, subject: VehicleState, at_crossing: bool = False) -> Optional[bool]:
+        """True = red run, False = not, None = still ambiguous."""
+        cands = pending.red_by_link
+        keys = {k for k in cands if subject.lane_id and subject.lane_id in pending.lanes_of_link[k]}
+        if not keys:
+            here = self.roadmap.lanes_containing(subject.x, subject.y)
+            keys = {k for k in cands if pending.lanes_of_link[k] & here}
+        if not keys:
+            if not at_crossing:
+                return False  # left every candidate while still ambiguous: benefit of the doubt
+            keys = set(cands)  # position says nothing yet: all links of the lane
+        reds = {cands[k] for k in keys}
+        if len(reds) == 1:
+            return reds.pop()
+        pending.red_by_link = {k: cands[k] for k in keys}  # narrow for the next frame
+        return None
+
+    def _log(self, ev: InfractionEvents) -> None:
+        f = ev.frame
+        self.events += [InfractionEvent(f, "collision_vehicle", other) for other in ev.collided_with]
+        if ev.collision_static:
+            self.events.append(InfractionEvent(f, "collision_static", f"centre > {self.settings.static_depth_m} m off road"))
+        if ev.went_offroad:
+            self.events.append(InfractionEvent(f, "offroad", "footprint left the drivable area"))
+        self.events += [InfractionEvent(f, "red_light", lane) for lane in ev.red_lights]
+        for mid in ev.lane_invasions:
+            self.events.append(InfractionEvent(f, "lane_invasion", f"{self.roadmap.marking(mid).role} {mid}"))
+
+
+def _is_red(tls_states: Mapping[str, str], tls_id: str, link_index: int) -> bool:
+    state = tls_states.get(tls_id)
+    if state is None or not (0 <= link_index < len(state)):
+        return False
+    return state[link_index] in RED_STATES

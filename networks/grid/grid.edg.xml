@@ -1,0 +1,52 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by networks/author_sources.py; edit that file, not this one. -->
+<edges>
+    <edge id="g00_g10" from="g00" to="g10" type="town1"/>
+    <edge id="g10_g00" from="g10" to="g00" type="town1"/>
+    <edge id="g10_g20" from="g10" to="g20" type="town1"/>
+    <edge id="g20_g10" from="g20" to="g10" type="town1"/>
+    <edge id="g20_g30" from="g20" to="g30" type="town1"/>
+    <edge id="g30_g20" from="g30" to="g20" type="town1"/>
+    <edge id="g01_g11" from="g01" to="g11" type="town2"/>
+    <edge id="g11_g01" from="g11" to="g01" type="town2"/>
+    <edge id="g11_g21" from="g11" to="g21" type="town2"/>
+    <edge id="g21_g11" from="g21" to="g11" type="town2"/>
+    <edge id="g21_g31" from="g21" to="g31" type="town2"/>
+    <edge id="g31_g21" from="g31" to="g21" type="town2"/>
+    <edge id="g02_g12" from="g02" to="g12" type="town1"/>
+    <edge id="g12_g02" from="g12" to="g02" type="town1"/>
+    <edge id="g12_g22" from="g12" to="g22" type="town1"/>
+    <edge id="g22_g12" from="g22" to="g12" type="town1"/>
+    <edge id="g22_g32" from="g22" to="g32" type="town1"/>
+    <edge id="g32_g22" from="g32" to="g22" type="town1"/>
+    <edge id="g03_g13" from="g03" to="g13" type="town1"/>
+    <edge id="g13_g03" from="g13" to="g03" type="town1"/>
+    <edge id="g13_g23" from="g13" to="g23" type="town1"/>
+    <edge id="g23_g13" from="g23" to="g13" type="town1"/>
+    <edge id="g23_g33" from="g23" to="g33" type="town1"/>
+    <edge id="g33_g23" from="g33" to="g23" type="town1"/>
+    <edge id="g00_g01" from="g00" to="g01" type="town1"/>
+    <edge id="g01_g00" from="g01" to="g00" type="town1"/>
+    <edge id="g01_g02" from="g01" to="g02" type="town1"/>
+    <edge id="g02_g01" from="g02" to="g01" type="town1"/>
+    <edge id="g02_g03" from="g02" to="g03" type="town1"/>
+    <edge id="g03_g02" from="g03" to="g02" type="town1"/>
+    <edge id="g10_g11" from="g10" to="g11" type="town1"/>
+    <edge id="g11_g10" from="g11" to="g10" type="town1"/>
+    <edge id="g11_g12" from="g11" to="g12" type="town1"/>
+    <edge id="g12_g11" from="g12" to="g11" type="town1"/>
+    <edge id="g12_g13" from="g12" to="g13" type="town1"/>
+    <edge id="g13_g12" from="g13" to="g12" type="town1"/>
+    <edge id="g20_g21" from="g20" to="g21" type="town2"/>
+    <edge id="g21_g20" from="g21" to="g20" type="town2"/>
+    <edge id="g21_g22" from="g21" to="g22" type="town2"/>
+    <edge id="g22_g21" from="g22" to="g21" type="town2"/>
+    <edge id="g22_g23" from="g22" to="g23" type="town2"/>
+    <edge id="g23_g22" from="g23" to="g22" type="town2"/>
+    <edge id="g30_g31" from="g30" to="g31" type="town1"/>
+    <edge id="g31_g30" from="g31" to="g30" type="town1"/>
+    <edge id="g31_g32" from="g31" to="g32" type="town1"/>
+    <edge id="g32_g31" from="g32" to="g31" type="town1"/>
+    <edge id="g32_g33" from="g32" to="g33" type="town1"/>
+    <edge id="g33_g32" from="g33" to="g32" type="town1"/>
+</edges>

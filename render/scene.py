@@ -1,0 +1,433 @@
+"""Static scenery of a SUMO network as tiled triangle soups, built once and cached on disk.
+
+What is built (heights above the road surface, z = 0 is asphalt):
+- ground: grass in 10 m cells of slightly varying shade (z = -0.06) so that motion shows;
+- road: the drivable area (passenger lanes and junctions, unioned) at z = 0;
+- pavement: a 2 m band around the drivable area plus the network's sidewalk/bike lanes, raised
+  to z = 0.12 with kerb walls;
+- markings: `RoadMap.markings` as 0.15 m flat quads at z = 0.02 (dashed: 3 m on, 6 m off), stop
+  lines at signalised lanes;
+- roadside objects from a numpy Generator seeded by the scenario seed: street lights on the
+  pavement, trees 4-8 m from the road, buildings 9 m or more back; none ever on the drivable area.
+
+Everything is split into square tiles (TILE_SIZE_M) so the session can draw only the tiles in the
+camera frustum. The result is cached under `$COSIM_CACHE_DIR` or `~/.cache/cosim/scenes`, keyed
+by the SHA-256 of the .net.xml bytes, SCENE_VERSION, the seed and the tile size.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from cosim.errors import NetworkError
+
+from .meshes import MeshData, bipyramids, boxes, flat_polygon, offset_sides, polyline_pieces, ring_walls, strip
+
+SCENE_VERSION = 3
+TILE_SIZE_M = 100.0
+GROUND_MARGIN_M = 300.0
+GROUND_CELL_M = 10.0
+
+SKY = (172, 203, 236)
+GRASS = (96, 136, 70)
+FAR_GRASS = (92, 130, 68)
+ASPHALT = (82, 84, 88)
+PAVEMENT = (158, 155, 148)
+KERB = (185, 182, 175)
+MARKING = (236, 236, 232)
+CENTRE_LINE = (232, 204, 86)
+POLE = (118, 120, 124)
+TRUNK = (96, 72, 48)
+CROWNS = np.array([(50, 108, 46), (68, 124, 54), (40, 94, 44), (86, 130, 58), (60, 100, 40)], float)
+FACADES = np.array([(198, 182, 160), (172, 162, 152), (212, 202, 186), (152, 112, 92),
+                    (186, 186, 192), (162, 142, 122), (140, 150, 160)], float)
+
+Z_GROUND = -0.06
+Z_ROAD = 0.0
+Z_MARKING = 0.02
+Z_PAVEMENT = 0.12
+KERB_BAND_M = 2.0
+DASH_ON_M = 3.0
+DASH_OFF_M = 6.0
+
+
+@dataclass(frozen=True, eq=False)
+class Tile:
+    key: tuple[int, int]
+    mesh: MeshData
+    lo: np.ndarray  # (3,) axis-aligned bounds of the tile's vertices
+    hi: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class SceneGeometry:
+    tiles: tuple[Tile, ...]
+    bounds: tuple[float, float, float, float]  # network bounds (x0, y0, x1, y1)
+    net_sha256: str = ""
+    seed: int = 0
+    tile_size_m: float = TILE_SIZE_M
+
+    @property
+    def n_triangles(self) -> int:
+        return sum(t.mesh.n_triangles for t in self.tiles)
+
+    @staticmethod
+    def empty(bounds=(0.0, 0.0, 0.0, 0.0)) -> "SceneGeometry":
+        return SceneGeometry((), tuple(bounds))
+
+    # -------------------------------------------------------------- disk format
+    def save(self, path: Path) -> None:
+        """Write atomically: a temp file in the same folder, then rename."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        counts = np.array([len(t.mesh.positions) for t in self.tiles], dtype=np.int64)
+        arrays = dict(
+            version=np.array(SCENE_VERSION),
+            keys=np.array([t.key for t in self.tiles], dtype=np.int64).reshape(-1, 2),
+            counts=counts,
+            lo=np.array([t.lo for t in self.tiles], dtype=np.float64).reshape(-1, 3),
+            hi=np.array([t.hi for t in self.tiles], dtype=np.float64).reshape(-1, 3),
+            positions=(np.concatenate([t.mesh.positions for t in self.tiles]) if self.tiles
+                       else np.zeros((0, 3), np.float32)),
+            colors=(np.concatenate([t.mesh.colors for t in self.tiles]) if self.tiles
+                    else np.zeros((0, 4), np.uint8)),
+            bounds=np.array(self.bounds, dtype=np.float64),
+            sha=np.array(self.net_sha256),
+            seed=np.array(self.seed),
+            tile_size=np.array(self.tile_size_m),
+        )
+        fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                np.savez(fh, **arrays)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+
+    @staticmethod
+    def load(path: Path) -> "SceneGeometry":
+        with np.load(path, allow_pickle=False) as data:
+            if int(data["version"]) != SCENE_VERSION:
+                raise ValueError(f"scene cache version {int(data['version'])} != {SCENE_VERSION}")
+            ends = np.cumsum(data["counts"])
+            starts = ends - data["counts"]
+            positions, colors = data["positions"], data["colors"]
+            tiles = tuple(
+                Tile((int(k[0]), int(k[1])), MeshData(positions[a:b], colors[a:b]), lo, hi)
+                for k, a, b, lo, hi in zip(data["keys"], starts, ends, data["lo"], data["hi"]))
+            return SceneGeometry(tiles, tuple(float(v) for v in data["bounds"]), str(data["sha"]),
+                                 int(data["seed"]), float(data["tile_size"]))
+
+
+# ---------------------------------------------------------------------- cache
+def cache_dir() -> Path:
+    env = os.environ.get("COSIM_CACHE_DIR")
+    base = Path(env) if env else Path.home() / ".cache" / "cosim"
+    return base / "scenes"
+
+
+def file_sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def cache_path(net_path: Path, seed: int, tile_size_m: float = TILE_SIZE_M,
+               directory: Optional[Path] = None) -> Path:
+    sha = file_sha256(net_path)
+    return Path(directory or cache_dir()) / f"{sha[:24]}_v{SCENE_VERSION}_s{seed}_t{tile_size_m:g}.npz"
+
+
+def load_scene_geometry(net_path: Path, seed: int, tile_size_m: float = TILE_SIZE_M,
+                        directory: Optional[Path] = None, use_cache: bool = True) -> SceneGeometry:
+    """The scene of a network: from the disk cache when present, else built (and cached)."""
+    net_path = Path(net_path)
+    if not net_path.is_file():
+        raise NetworkError(f"SUMO network file not found: {net_path}")
+    path = cache_path(net_path, seed, tile_size_m, directory)
+    if use_cache and path.is_file():
+        try:
+            return SceneGeometry.load(path)
+        except (ValueError, KeyError, OSError, EOFError):
+            pass  # stale or torn file: rebuild below and overwrite it
+    geometry = build_scene_geometry(net_path, seed, tile_size_m)
+    if use_cache:
+        try:
+            geometry.save(path)
+        except OSError:
+            pass  # a read-only cache must not stop rendering
+    return geometry
+
+
+# ---------------------------------------------------------------------- build
+def build_scene_geometry(net_path: Path, seed: int, tile_size_m: float = TILE_SIZE_M) -> SceneGeometry:
+    import shapely
+
+    from cosim.roadmap import RoadMap
+
+    roadmap = RoadMap.from_net(net_path)
+    rng = np.random.default_rng(seed)
+    drivable = roadmap.drivable
+    x0, y0, x1, y1 = roadmap.bounds
+
+    sidewalk_lanes = [lane.polygon for lane in roadmap.lanes if lane.surface in ("sidewalk", "bike")]
+    pavement = shapely.union_all([drivable.buffer(KERB_BAND_M, quad_segs=4)] + sidewalk_lanes)
+    pavement = shapely.make_valid(pavement.difference(drivable)).simplify(0.05)
+    pavement = _polygons_only(pavement)
+
+    flat_layers = [(drivable, Z_ROAD, ASPHALT), (pavement, Z_PAVEMENT, PAVEMENT)]
+    pieces: list[MeshData] = []  # meshes assigned to tiles by triangle centroid
+    pieces.append(ring_walls(pavement, Z_GROUND, Z_PAVEMENT, KERB))
+    pieces.append(_markings_mesh(roadmap))
+    pieces.extend(_roadside_objects(roadmap, rng))
+
+    gx0, gy0 = x0 - GROUND_MARGIN_M, y0 - GROUND_MARGIN_M
+    gx1, gy1 = x1 + GROUND_MARGIN_M, y1 + GROUND_MARGIN_M
+    ix0, iy0 = math.floor(gx0 / tile_size_m), math.floor(gy0 / tile_size_m)
+    ix1, iy1 = math.ceil(gx1 / tile_size_m), math.ceil(gy1 / tile_size_m)
+    keys = [(ix, iy) for ix in range(ix0, ix1) for iy in range(iy0, iy1)]
+    squares = [shapely.box(ix * tile_size_m, iy * tile_size_m, (ix + 1) * tile_size_m, (iy + 1) * tile_size_m)
+               for ix, iy in keys]
+
+    per_tile: dict[tuple[int, int], list[MeshData]] = {k: [] for k in keys}
+    for key, square in zip(keys, squares):
+        per_tile[key].append(_ground_cells(square, rng))
+    for polygon, z, colour in flat_layers:
+        if polygon.is_empty:
+            continue
+        tree = shapely.STRtree(squares)
+        for i in tree.query(polygon, predicate="intersects"):
+            part = _polygons_only(shapely.intersection(polygon, squares[i]))
+            if not part.is_empty:
+                per_tile[keys[i]].append(flat_polygon(part, z, colour))
+
+    merged = MeshData.merge(pieces)
+    if merged.n_triangles:
+        centroids = merged.positions.reshape(-1, 3, 3).mean(axis=1)
+        tx = np.floor(centroids[:, 0] / tile_size_m).astype(np.int64)
+        ty = np.floor(centroids[:, 1] / tile_size_m).astype(np.int64)
+        tx, ty = np.clip(tx, ix0, ix1 - 1), np.clip(ty, iy0, iy1 - 1)
+        flat_index = (tx - ix0) * (iy1 - iy0) + (ty - iy0)
+        order = np.argsort(flat_index, kind="stable")
+        boundaries = np.searchsorted(flat_index[order], np.arange(len(keys) + 1))
+        for i, key in enumerate(keys):
+            tri = order[boundaries[i]:boundaries[i + 1]]
+            if len(tri):
+                mask = np.zeros(merged.n_triangles, bool)
+                mask[tri] = True
+                per_tile[key].append(merged.select(mask))
+
+    tiles = []
+    for key in keys:
+        mesh = MeshData.merge(per_tile[key])
+        if mesh.n_triangles == 0:
+            continue
+        tiles.append(Tile(key, mesh, mesh.positions.min(axis=0).astype(float),
+                          mesh.positions.max(axis=0).astype(float)))
+    return SceneGeometry(tuple(tiles), (x0, y0, x1, y1), file_sha256(Path(net_path)), int(seed), tile_size_m)
+
+
+def _polygons_only(geom):
+    import shapely
+
+    if geom.is_empty:
+        return geom
+    parts = [p for p in shapely.get_parts(geom) if p.geom_type in ("Polygon", "MultiPolygon") and p.area > 1e-4]
+    if not parts:
+        return shapely.Polygon()
+    return shapely.union_all(parts) if len(parts) > 1 else parts[0]
+
+
+def _ground_cells(square, rng: np.random.Generator) -> MeshData:
+    """Grass in GROUND_CELL_M cells of slightly different shade, as one flat layer."""
+    x0, y0, x1, y1 = square.bounds
+    n = max(1, int(round((x1 - x0) / GROUND_CELL_M)))
+    xs = np.linspace(x0, x1, n + 1)
+    ys = np.linspace(y0, y1, n + 1)
+    gx, gy = np.meshgrid(xs[:-1], ys[:-1], indexing="ij")
+    gx, gy = gx.ravel(), gy.ravel()
+    step = xs[1] - xs[0]
+    a = np.stack([gx, gy], 1)
+    b = a + [step, 0]
+    c = a + [step, step]
+    d = a + [0, step]
+    tri2 = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
+    tri3 = np.concatenate([tri2, np.full(tri2.shape[:2] + (1,), Z_GROUND)], axis=2)
+    shade = rng.uniform(0.9, 1.08, size=len(gx))
+    albedo = np.asarray(GRASS, float)[None] * np.concatenate([shade, shade])[:, None]
+    rgba = np.concatenate([np.clip(albedo, 0, 255), np.full((len(albedo), 1), 255.0)], 1).astype(np.uint8)
+    return MeshData(tri3.reshape(-1, 3).astype(np.float32), np.repeat(rgba, 3, axis=0))
+
+
+def _markings_mesh(roadmap) -> MeshData:
+    parts = []
+    for marking in roadmap.markings:
+        if len(marking.polyline) < 2:
+            continue
+        colour = CENTRE_LINE if marking.role == "centre_line" else MARKING
+        half = marking.width_m / 2.0
+        lines = (polyline_pieces(marking.polyline, DASH_ON_M, DASH_OFF_M) if marking.kind == "dashed"
+                 else [marking.polyline])
+        for line in lines:
+            if len(line) >= 2:
+                left, right = offset_sides(line, half)
+                parts.append(strip(left, right, Z_MARKING, colour))
+    for a, b in roadmap.stop_lines.values():
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        across = b - a
+        back = np.array([across[1], -across[0]])  # a is the left end, so this points against travel
+        back = 0.4 * back / max(np.linalg.norm(back), 1e-9)
+        # stop bar 0.4 m deep ending at the lane end, listed in the travel direction
+        parts.append(strip(np.array([a + back, a]), np.array([b + back, b]), Z_MARKING, MARKING))
+    return MeshData.merge(parts)
+
+
+def _sample_along(boundary, spacing_m: tuple[float, float], rng: np.random.Generator):
+    """Points spaced U(spacing) apart along every line of a boundary, with unit tangents."""
+    import shapely
+
+    points, tangents = [], []
+    for line in shapely.get_parts(boundary):
+        length = line.length
+        if length < spacing_m[0]:
+            continue
+        steps = rng.uniform(*spacing_m, size=int(length / spacing_m[0]) + 2)
+        s = np.cumsum(steps) - rng.uniform(0, spacing_m[0])
+        s = s[(s > 0) & (s < length)]
+        if len(s) == 0:
+            continue
+        p = shapely.get_coordinates(shapely.line_interpolate_point(line, s))
+        ahead = shapely.get_coordinates(shapely.line_interpolate_point(line, np.minimum(s + 0.5, length)))
+        behind = shapely.get_coordinates(shapely.line_interpolate_point(line, np.maximum(s - 0.5, 0.0)))
+        t = ahead - behind
+        t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
+        points.append(p)
+        tangents.append(t)
+    if not points:
+        return np.zeros((0, 2)), np.zeros((0, 2))
+    return np.concatenate(points), np.concatenate(tangents)
+
+
+class _Occupancy:
+    """Footprints placed so far, on a coarse grid, so objects do not overlap each other."""
+
+    def __init__(self, cell_m: float = 25.0):
+        self.cell = cell_m
+        self.grid: dict[tuple[int, int], list] = {}
+
+    def _cells(self, bounds):
+        x0, y0, x1, y1 = bounds
+        for ix in range(math.floor(x0 / self.cell), math.floor(x1 / self.cell) + 1):
+            for iy in range(math.floor(y0 / self.cell), math.floor(y1 / self.cell) + 1):
+                yield ix, iy
+
+    def free(self, footprint) -> bool:
+        return not any(footprint.intersects(other) for c in self._cells(footprint.bounds)
+                       for other in self.grid.get(c, ()))
+
+    def add(self, footprint) -> None:
+        for c in self._cells(footprint.bounds):
+            self.grid.setdefault(c, []).append(footprint)
+
+
+def _oriented_polygons(geom):
+    """The outward side of a buffer's boundary is the right of travel once polygons are oriented."""
+    import shapely
+
+    return shapely.orient_polygons(geom).boundary
+
+
+def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
+    import shapely
+
+    drivable = roadmap.drivable
+    occupancy = _Occupancy()
+    meshes: list[MeshData] = []
+
+    # street lights on the pavement band, arm reaching over the road
+    points, tangents = _sample_along(_oriented_polygons(drivable.buffer(1.0, quad_segs=4)), (28.0, 40.0), rng)
+    ok = ~shapely.dwithin(drivable, shapely.points(points), 0.6) if len(points) else np.zeros(0, bool)
+    points, tangents = points[ok], tangents[ok]
+    if len(points):
+        inward = np.column_stack([-tangents[:, 1], tangents[:, 0]])  # left of travel = toward the road
+        yaw = np.arctan2(inward[:, 1], inward[:, 0])
+        n = len(points)
+        meshes.append(boxes(points, Z_PAVEMENT, np.tile([0.18, 0.18, 7.0], (n, 1)), yaw, POLE))
+        meshes.append(boxes(points + 0.8 * inward, 6.9, np.tile([1.6, 0.14, 0.12], (n, 1)), yaw, POLE))
+        for p in points:
+            occupancy.add(shapely.Point(p).buffer(0.5, quad_segs=2))
+
+    # buildings facing the street, set back from the road
+    for setback, spacing in ((9.0, (16.0, 30.0)), (30.0, (20.0, 38.0))):
+        points, tangents = _sample_along(_oriented_polygons(drivable.buffer(setback, quad_segs=4)), spacing, rng)
+        n = len(points)
+        frontage = rng.uniform(8.0, 18.0, n)
+        depth = rng.uniform(8.0, 16.0, n)
+        height = rng.uniform(5.0, 24.0, n) * np.where(rng.uniform(size=n) < 0.15, 1.8, 1.0)
+        colour = FACADES[rng.integers(0, len(FACADES), n)] * rng.uniform(0.9, 1.05, (n, 1))
+        keep_rand = rng.uniform(size=n) < 0.8
+        outward = np.column_stack([tangents[:, 1], -tangents[:, 0]]) if n else np.zeros((0, 2))
+        centres = points + outward * (depth / 2.0)[:, None]
+        yaw = np.arctan2(tangents[:, 1], tangents[:, 0]) if n else np.zeros(0)
+        chosen = []
+        for i in range(n):
+            if not keep_rand[i]:
+                continue
+            corners = _rect(centres[i], yaw[i], frontage[i], depth[i])
+            footprint = shapely.Polygon(corners)
+            if shapely.dwithin(drivable, footprint, 6.0) or not occupancy.free(footprint):
+                continue
+            occupancy.add(footprint)
+            chosen.append(i)
+        if chosen:
+            c = np.array(chosen)
+            meshes.append(boxes(centres[c], Z_GROUND, np.column_stack([frontage[c], depth[c], height[c]]),
+                                yaw[c], colour[c]))
+
+    # trees in two loose rows, then a few scattered further back
+    for setback, spacing in ((4.5, (8.0, 18.0)), (7.5, (10.0, 22.0)), (18.0, (14.0, 30.0))):
+        points, tangents = _sample_along(_oriented_polygons(drivable.buffer(setback, quad_segs=4)), spacing, rng)
+        n = len(points)
+        if n == 0:
+            continue
+        normal = np.column_stack([tangents[:, 1], -tangents[:, 0]])
+        points = points + normal * rng.uniform(0.0, 1.5, (n, 1))
+        crown_r = rng.uniform(1.3, 2.8, n)
+        crown_h = rng.uniform(3.5, 7.0, n)
+        trunk_h = rng.uniform(1.6, 2.8, n)
+        crown_colour = CROWNS[rng.integers(0, len(CROWNS), n)] * rng.uniform(0.85, 1.1, (n, 1))
+        keep_rand = rng.uniform(size=n) < 0.85
+        near = shapely.dwithin(drivable, shapely.points(points), crown_r * 0 + 3.5)
+        chosen = []
+        for i in range(n):
+            if not keep_rand[i] or near[i]:
+                continue
+            footprint = shapely.Point(points[i]).buffer(crown_r[i] * 0.7, quad_segs=2)
+            if shapely.dwithin(drivable, footprint, 1.5) or not occupancy.free(footprint):
+                continue
+            occupancy.add(footprint)
+            chosen.append(i)
+        if chosen:
+            c = np.array(chosen)
+            k = len(c)
+            meshes.append(boxes(points[c], Z_GROUND, np.column_stack([np.full(k, 0.35), np.full(k, 0.35),
+                                                                       trunk_h[c] + 0.5]), 0.0, TRUNK))
+            meshes.append(bipyramids(points[c], trunk_h[c], crown_r[c], crown_h[c], crown_colour[c]))
+    return meshes
+
+
+def _rect(centre, yaw, length, width) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = np.array([[length, width], [-length, width], [-length, -width], [length, -width]]) / 2.0
+    return local @ np.array([[c, s], [-s, c]]) + centre

@@ -1,0 +1,27 @@
+# 100 s pursuit on the built-in 'grid' network.
+name: grid
+network: grid
+seed: 0
+duration_s: 100.0
+step_s: 0.1
+target:
+  route: random              # or a list of edge ids (via-points)
+  speed_factor: 0.6          # 40 % below the speed limit, as released
+  obey_red_lights: true
+  brakes: []                 # e.g. [{at_s: 40, decel_mps2: 8, hold_s: 2}]
+traffic:
+  vehicles_per_hour: 0
+ego:
+  model: paper               # paper | bicycle
+  initial_gap_m: 10.0
+controller:
+  type: mpc
+  mpc:
+    horizon_steps: 10
+    dt_s: 0.1
+perturbation:
+  level: 0.0                 # 0 to 0.5 in the paper
+  period_frames: 40
+  duration_frames: 3
+output:
+  video: false

@@ -1,0 +1,222 @@
+"""InfractionMonitor on tiny netconvert networks: rising-edge counting with analytic geometry."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sumo
+
+from cosim.errors import FieldError
+from cosim.infractions import InfractionCounts, InfractionMonitor, InfractionSettings
+from cosim.roadmap import RoadMap
+from cosim.world import VehicleState
+
+NETCONVERT = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
+A10KW = Path(sumo.SUMO_HOME) / "tools" / "game" / "A10KW" / "osm.net.xml"
+
+
+def build_net(directory: Path, name: str, nodes: str, edges: str) -> Path:
+    nod, edg, out = directory / f"{name}.nod.xml", directory / f"{name}.edg.xml", directory / f"{name}.net.xml"
+    nod.write_text(f"<nodes>{nodes}</nodes>")
+    edg.write_text(f"<edges>{edges}</edges>")
+    subprocess.run([str(NETCONVERT), "--node-files", str(nod), "--edge-files", str(edg), "-o", str(out),
+                    "--offset.disable-normalization", "--no-turnarounds", "--no-warnings"],
+                   check=True, capture_output=True, env={**os.environ, "SUMO_HOME": sumo.SUMO_HOME})
+    return out
+
+
+@pytest.fixture(scope="module")
+def straight(tmp_path_factory) -> RoadMap:
+    """200 m, two lanes each way: AB east (lane 0 at y=-4.8, lane 1 at y=-1.6), divider y=-3.2."""
+    d = tmp_path_factory.mktemp("straight")
+    return RoadMap.from_net(build_net(
+        d, "s", '<node id="A" x="0" y="0"/><node id="B" x="200" y="0"/>',
+        '<edge id="AB" from="A" to="B" numLanes="2"/><edge id="BA" from="B" to="A" numLanes="2"/>'))
+
+
+@pytest.fixture(scope="module")
+def crossing(tmp_path_factory) -> RoadMap:
+    """4-way traffic light at (0,0); WC arrives from the west along y<0, its lane 0 centre y=-4.8."""
+    d = tmp_path_factory.mktemp("cross")
+    nodes = ('<node id="C" x="0" y="0" type="traffic_light"/><node id="N" x="0" y="100"/>'
+             '<node id="S" x="0" y="-100"/><node id="E" x="100" y="0"/><node id="W" x="-100" y="0"/>')
+    edges = "".join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="{n}"/>'
+                    for a, b, n in [("W", "C", 2), ("C", "W", 2), ("E", "C", 2), ("C", "E", 2),
+                                    ("N", "C", 1), ("C", "N", 1), ("S", "C", 1), ("C", "S", 1)])
+    return RoadMap.from_net(build_net(d, "x", nodes, edges))
+
+
+def car(x, y, yaw=0.0, id="ego", lane_id=""):
+    return VehicleState(id=id, x=float(x), y=float(y), yaw=float(yaw), v=5.0, length_m=4.5, width_m=1.8,
+                        lane_id=lane_id)
+
+
+def test_crossing_the_divider_counts_once(straight):
+    mon = InfractionMonitor(straight)
+    frames_touching = 0
+    for k, y in enumerate(np.linspace(-4.8, -1.6, 33)):  # lane 0 -> lane 1, 0.1 m per frame
+        ev = mon.update(k, car(100.0 + k, y))
+        frames_touching += bool(ev.touching_markings)
+    assert frames_touching > 10  # contact lasts many frames...
+    assert mon.counts.lane_invasions == 1  # ...but is one invasion
+    assert [e.kind for e in mon.events] == ["lane_invasion"]
+    assert "div:AB_0|AB_1" in mon.events[0].detail
+    # and back again: a second, separate invasion
+    for k, y in enumerate(np.linspace(-1.6, -4.8, 33)):
+        mon.update(100 + k, car(140.0 + k, y))
+    assert mon.counts.lane_invasions == 2
+    assert mon.counts.offroad == 0 and mon.counts.collisions == 0
+
+
+def test_riding_along_a_marking_counts_once(straight):
+    mon = InfractionMonitor(straight)
+    for k in range(150):
+        mon.update(k, car(20.0 + k, -3.2))
+    assert mon.counts.lane_invasions == 1
+    mon2 = InfractionMonitor(straight)
+    for k in range(150):
+        mon2.update(k, car(20.0 + k, -4.8))  # centred in lane 0
+    assert mon2.counts == InfractionCounts()
+
+
+def test_dividers_chained_across_a_plain_node_count_once(tmp_path):
+    rm = RoadMap.from_net(build_net(
+        tmp_path, "chain", '<node id="A" x="0" y="0"/><node id="M" x="100" y="0"/><node id="B" x="200" y="0"/>',
+        '<edge id="AM" from="A" to="M" numLanes="2"/><edge id="MB" from="M" to="B" numLanes="2"/>'))
+    div_y = float(rm.marking("div:AM_0|AM_1").polyline[0, 1])
+    mon = InfractionMonitor(rm)
+    for k in range(100):
+        mon.update(k, car(50.0 + k, div_y))
+    touched = {m for e in mon.events for m in [e.detail]}
+    assert mon.counts.lane_invasions == 1, touched
+
+
+def test_offroad_once_per_excursion_and_static_when_deep(straight):
+    # right road edge at y=-6.4. Excursion 1: centre 10 m beyond it (off-road + static collision);
+    # excursion 2: centre 0.5 m beyond it (footprint 1.4 m out: off-road only)
+    mon = InfractionMonitor(straight)
+    ys = [-4.8] * 3 + [-16.4] * 5 + [-4.8] * 3 + [-6.9] * 4 + [-4.8]
+    for k, y in enumerate(ys):
+        ev = mon.update(k, car(100.0, y))
+        if k == 3:
+            assert ev.went_offroad and ev.collision_static and not ev.on_road
+        if k == 4:
+            assert not ev.any  # still off: no new event
+    assert mon.counts.offroad == 2
+    assert mon.counts.collisions_static == 1
+    assert [e.kind for e in mon.events] == ["collision_static", "offroad", "offroad", "lane_invasion"]
+    assert not straight.is_on_road(car(100.0, -16.4).box())
+
+
+def test_vehicle_collision_counted_once_per_actor(straight):
+    mon = InfractionMonitor(straight)
+    other = car(103.0, -4.8, id="t1")  # 3 m ahead, boxes 4.5 m long: overlapping
+    far = car(150.0, -4.8, id="t2")
+    for k in range(20):
+        ev = mon.update(k, car(100.0, -4.8), [other, far, car(100.0, -4.8)])  # the subject itself is ignored
+        if k == 0:
+            assert ev.collided_with == ("t1",)
+    assert mon.counts.collisions_vehicle == 1
+    mon.update(20, car(148.0, -4.8), [other, far])
+    assert mon.counts.collisions_vehicle == 2
+    assert [e.detail for e in mon.events if e.kind == "collision_vehicle"] == ["t1", "t2"]
+    assert mon.counts.collisions == 2
+    # touching exactly edge to edge is still not an overlap 0.01 m apart
+    mon3 = InfractionMonitor(straight)
+    mon3.update(0, car(100.0, -4.8), [car(104.51, -4.8, id="t3")])
+    assert mon3.counts.collisions_vehicle == 0
+
+
+def _states(crossing, lane_id, red_to: set[str], n: int = 16) -> dict[str, str]:
+    """Signal string for tls C: links of `lane_id` to a lane in red_to are red, everything else green."""
+    state = ["G"] * n
+    for link in crossing.tls_links[lane_id]:
+        if link.to_lane_id in red_to:
+            state[link.link_index] = "r"
+    return {"C": "".join(state)}
+
+
+def _drive(mon, crossing, points, tls):
+    for k, (x, y, yaw) in enumerate(points):
+        mon.update(k, car(x, y, yaw), [], tls)
+    return mon.counts.red_lights
+
+
+def _straight_through(crossing):
+    (x_stop, _), _ = crossing.stop_lines["WC_0"]
+    return [(x, -4.8, 0.0) for x in np.arange(x_stop - 20.0, x_stop + 15.0, 1.0)]
+
+
+def _right_turn(crossing):
+    via = crossing.lane(next(l.via_lane_id for l in crossing.tls_links["WC_0"] if l.to_lane_id == "CS_0"))
+    (x_stop, _), _ = crossing.stop_lines["WC_0"]
+    pts = [(x, -4.8, 0.0) for x in np.arange(x_stop - 20.0, x_stop, 1.0)]
+    cl = via.centerline
+    for a, b in zip(cl[:-1], cl[1:]):
+        yaw = float(np.arctan2(*(b - a)[::-1]))
+        pts += [(*(a + t * (b - a)), yaw) for t in np.linspace(0.0, 1.0, 4, endpoint=False)]
+    pts += [(cl[-1][0], y, -np.pi / 2) for y in np.arange(cl[-1][1], cl[-1][1] - 15.0, -1.0)]
+    return pts
+
+
+def test_red_light_counts_on_red_not_on_green(crossing):
+    all_red = _states(crossing, "WC_0", {"CS_0", "CE_0"})
+    all_green = _states(crossing, "WC_0", set())
+    assert _drive(InfractionMonitor(crossing), crossing, _straight_through(crossing), all_red) == 1
+    assert _drive(InfractionMonitor(crossing), crossing, _straight_through(crossing), all_green) == 0
+    mon = InfractionMonitor(crossing)
+    _drive(mon, crossing, _straight_through(crossing), all_red)
+    assert [e.detail for e in mon.events if e.kind == "red_light"] == ["WC_0"]
+    # unknown signal (tls missing from the states) is never red
+    assert _drive(InfractionMonitor(crossing), crossing, _straight_through(crossing), {}) == 0
+
+
+def test_red_light_uses_the_link_actually_taken(crossing):
+    straight_red = _states(crossing, "WC_0", {"CE_0"})  # right turn green, straight red
+    assert _drive(InfractionMonitor(crossing), crossing, _straight_through(crossing), straight_red) == 1
+    assert _drive(InfractionMonitor(crossing), crossing, _right_turn(crossing), straight_red) == 0
+    right_red = _states(crossing, "WC_0", {"CS_0"})
+    assert _drive(InfractionMonitor(crossing), crossing, _right_turn(crossing), right_red) == 1
+    assert _drive(InfractionMonitor(crossing), crossing, _straight_through(crossing), right_red) == 0
+
+
+def test_reversing_over_a_stop_line_is_not_a_red_light(crossing):
+    all_red = _states(crossing, "WC_0", {"CS_0", "CE_0"})
+    backwards = list(reversed(_straight_through(crossing)))
+    assert _drive(InfractionMonitor(crossing), crossing, backwards, all_red) == 0
+
+
+def test_counts_arithmetic_and_settings_validation():
+    ego = InfractionCounts(collisions_vehicle=2, lane_invasions=1, red_lights=0)
+    target = InfractionCounts(collisions_vehicle=1, lane_invasions=3, red_lights=1)
+    assert ego.minus(target) == InfractionCounts(collisions_vehicle=1)
+    with pytest.raises(FieldError):
+        InfractionSettings(offroad_tolerance_m=-1.0)
+    with pytest.raises(FieldError):
+        InfractionSettings(marking_roles=("zebra",))
+
+
+def test_update_is_cheap_on_a10kw():
+    rm = RoadMap.from_net(A10KW)
+    mon = InfractionMonitor(rm)
+    lane = max((ln for ln in rm.lanes if ln.allows_passenger and not ln.is_internal), key=lambda ln: ln.length_m)
+    cl = lane.centerline
+    others = [car(cl[0][0] + 30.0 * i, cl[0][1] + 30.0, id=f"t{i}") for i in range(20)]
+    times = []
+    for k in range(200):
+        t = 0.05 + 0.9 * k / 200.0  # stay clear of the lane ends (one is the map border)
+        i = min(int(t * (len(cl) - 1)), len(cl) - 2)
+        p = cl[i] + (t * (len(cl) - 1) - i) * (cl[i + 1] - cl[i])
+        yaw = float(np.arctan2(*(cl[i + 1] - cl[i])[::-1]))
+        t0 = time.perf_counter()
+        mon.update(k, car(p[0], p[1], yaw), others, {})
+        times.append(time.perf_counter() - t0)
+    median_ms = 1e3 * float(np.median(times))
+    print(f"InfractionMonitor.update on A10KW: median {median_ms:.3f} ms, max {1e3 * max(times):.3f} ms")
+    assert mon.counts.offroad == 0  # driving the centreline of a passenger lane stays on the road
+    assert median_ms < 5.0  # target is < 1 ms; loose bound for a loaded 2-core machine

@@ -1,0 +1,111 @@
+"""Scenario loading: types, units, dotted-path errors, overrides, path resolution."""
+
+from pathlib import Path
+
+import pytest
+
+from cosim.errors import ScenarioError
+from cosim.scenario import Scenario, apply_overrides, load_scenario, parse_override, scenario_from_dict
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def write(tmp_path, text, name="s.yaml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_every_shipped_scenario_loads():
+    files = sorted((REPO / "scenarios").glob("*.yaml"))
+    assert len(files) >= 6
+    for f in files:
+        s = load_scenario(f)
+        assert isinstance(s, Scenario)
+        assert s.n_steps == round(s.duration_s / s.step_s)
+
+
+def test_defaults_match_released_code():
+    s = scenario_from_dict({"name": "x", "network": "roundabout"})
+    assert s.duration_s == 100.0 and s.step_s == 0.1 and s.n_steps == 1000
+    assert s.ego.paper.length_m == pytest.approx(3.705369)
+    assert s.ego.paper.accel_per_throttle_mps2 == 7.1 and s.ego.paper.steer_gain_rad == 3.0
+    assert s.ego.paper.drag_per_s * s.step_s == pytest.approx(1 / 19.8)
+    assert s.controller.mpc.horizon_steps == 10 and s.controller.mpc.dt_s == 0.1
+    assert s.perturbation.period_frames == 40 and s.perturbation.duration_frames == 3
+    assert s.target.speed_factor == 0.6
+    assert s.metrics.lost_distance_m == 30.0 and s.metrics.max_lost_frames == 3
+
+
+def test_config_is_frozen():
+    s = scenario_from_dict({"name": "x", "network": "roundabout"})
+    with pytest.raises(Exception):
+        s.seed = 3  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("name: x\nnetwork: roundabout\ntarget: {sped_factor: 0.5}\n", "target.sped_factor: unknown key; did you mean 'target.speed_factor'?"),
+    ("name: x\nnetwork: roundabout\negoo: {}\n", "egoo: unknown key; did you mean 'ego'?"),
+    ("name: x\nnetwork: roundabout\nduration_s: fast\n", "duration_s: expected a number, got 'fast'"),
+    ("name: x\nnetwork: roundabout\nseed: 1.5\n", "seed: expected an integer"),
+    ("name: x\nnetwork: roundabout\nduration_s: -3\n", "duration_s: must be > 0"),
+    ("name: x\nnetwork: roundabout\nduration_s: 0\n", "duration_s: must be > 0"),
+    ("name: x\nnetwork: roundabout\nstep_s: 0\n", "step_s: must be > 0"),
+    ("name: x\nnetwork: roundabout\nego: {paper: {length_m: -1}}\n", "ego.paper.length_m: must be > 0"),
+    ("name: x\nnetwork: roundabout\nego: {model: tank}\n", "ego.model: expected 'paper' or 'bicycle'"),
+    ("name: x\nnetwork: roundabout\ncontroller: {type: pid}\n", "controller.type: expected 'mpc' or 'policy'"),
+    ("name: x\nnetwork: roundabout\ntarget: {route: []}\n", "target.route: must be 'random' or a non-empty list"),
+    ("name: x\nnetwork: roundabout\ntarget: {brakes: [{at_s: 500}]}\n", "target.brakes[0].at_s: 500.0 is after duration_s"),
+    ("name: x\nnetwork: roundabout\nperturbation: {level: -0.1}\n", "perturbation.level: must be in [0, 5]"),
+    ("network: roundabout\n", "name: required key is missing"),
+    ("name: x\nnetwork: roundabout\ntarget: [1, 2]\n", "target: expected a mapping"),
+])
+def test_bad_values_name_the_field(tmp_path, text, expected):
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(write(tmp_path, text))
+    assert expected in str(err.value)
+    assert str(err.value).startswith(str(tmp_path / "s.yaml"))
+    assert "\n" not in str(err.value)
+
+
+def test_malformed_yaml_reports_line(tmp_path):
+    with pytest.raises(ScenarioError, match=r"malformed YAML \(line 3"):
+        load_scenario(write(tmp_path, "name: x\nnetwork: roundabout\ntarget: : :\n"))
+
+
+def test_missing_file_and_non_mapping(tmp_path):
+    with pytest.raises(ScenarioError, match="scenario file not found"):
+        load_scenario(tmp_path / "nope.yaml")
+    with pytest.raises(ScenarioError, match="expected a mapping"):
+        load_scenario(write(tmp_path, "- a\n- b\n"))
+
+
+def test_overrides_apply_and_are_validated(tmp_path):
+    p = write(tmp_path, "name: x\nnetwork: roundabout\n")
+    s = load_scenario(p, ["seed=7", "target.speed_factor=0.5", "target.route=[e1, e2]", "ego.model=bicycle"])
+    assert s.seed == 7 and s.target.speed_factor == 0.5 and s.target.route == ("e1", "e2")
+    assert s.ego.model == "bicycle" and s.ego.length_m == s.ego.bicycle.length_m
+    with pytest.raises(ScenarioError, match="target.sped: unknown key"):
+        load_scenario(p, ["target.sped=1"])
+    with pytest.raises(ScenarioError, match="expected KEY=VALUE"):
+        parse_override("seed")
+    with pytest.raises(ScenarioError, match="seed is not a mapping"):
+        apply_overrides({"seed": 1}, ["seed.x=2"])
+
+
+def test_paths_resolve_relative_to_the_yaml(tmp_path):
+    sub = tmp_path / "deep"
+    sub.mkdir()
+    p = write(sub, "name: x\nnetwork: ../nets/a.net.xml\noutput: {dir: out}\n")
+    s = load_scenario(p)
+    assert s.network == str((tmp_path / "nets" / "a.net.xml").resolve())
+    assert s.output.dir == str((sub / "out").resolve())
+    assert load_scenario(p, ["network=sumo:A10KW"]).network == "sumo:A10KW"
+    assert load_scenario(p, ["network=town"]).network == "town"
+
+
+def test_perturbation_schedule_matches_release():
+    s = scenario_from_dict({"name": "x", "network": "r", "perturbation": {"level": 0.3}})
+    active = [f for f in range(120) if s.perturbation.active(f)]
+    assert active == [30, 31, 32, 70, 71, 72, 110, 111, 112]
+    assert not scenario_from_dict({"name": "x", "network": "r"}).perturbation.active(30)
