@@ -46,13 +46,17 @@ class InfractionSettings:
     static_depth_m: float = 1.0
     divider_exit_grace_m: float = 2.0
     marking_chain_gap_m: float = 4.0
+    marking_max_angle_deg: float = 60.0
     marking_roles: tuple[str, ...] = ("lane_divider", "road_edge", "centre_line")
 
     def __post_init__(self):
-        for name in ("offroad_tolerance_m", "static_depth_m", "divider_exit_grace_m", "marking_chain_gap_m"):
+        for name in ("offroad_tolerance_m", "static_depth_m", "divider_exit_grace_m", "marking_chain_gap_m",
+                     "marking_max_angle_deg"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
                 raise FieldError(name, f"must be a finite number >= 0, got {value!r}")
+        if self.marking_max_angle_deg > 90.0:
+            raise FieldError("marking_max_angle_deg", f"must be <= 90 (90 disables the filter), got {self.marking_max_angle_deg}")
         unknown = set(self.marking_roles) - {"lane_divider", "road_edge", "centre_line"}
         if unknown:
             raise FieldError("marking_roles", f"unknown roles {sorted(unknown)}")
@@ -137,6 +141,7 @@ class InfractionMonitor:
         self._continuity = roadmap.marking_continuity(self.settings.marking_chain_gap_m)
         self._roles = frozenset(self.settings.marking_roles)
         self._grace_lines: dict[int, object] = {}
+        self._cos_max_angle = math.cos(math.radians(self.settings.marking_max_angle_deg))
         roadmap.drivable_buffered(self.settings.offroad_tolerance_m)  # build caches up front
         roadmap.drivable_buffered(self.settings.static_depth_m)
 
@@ -160,7 +165,7 @@ class InfractionMonitor:
         static_hit = deep and not self._was_deep_offroad
         self._was_deep_offroad = deep
 
-        touching_ids, invasions = self._lane_invasions(footprint)
+        touching_ids, invasions = self._lane_invasions(footprint, subject)
         red = tuple(self._red_lights(subject, tls_states or {}))
         self._prev_xy = (subject.x, subject.y)
 
@@ -189,8 +194,11 @@ class InfractionMonitor:
                 self._collided.add(other.id)
                 yield other.id
 
-    def _lane_invasions(self, footprint) -> tuple[list[str], tuple[str, ...]]:
+    def _lane_invasions(self, footprint, subject: VehicleState) -> tuple[list[str], tuple[str, ...]]:
+        import shapely
+
         rm = self.roadmap
+        centre = None
         chain_of = self._continuity.chain_of
         touching: list[str] = []
         chains: dict[int, str] = {}
@@ -202,6 +210,10 @@ class InfractionMonitor:
                 trimmed = self._graced_line(i)
                 if trimmed is None or not trimmed.intersects(footprint):
                     continue
+            if self._cos_max_angle > -1.0:
+                centre = centre or shapely.Point(subject.x, subject.y)
+                if abs(_cos_to_line(rm.marking_line(i), centre, subject.yaw)) < self._cos_max_angle:
+                    continue  # crossing it broadside: a road on another level (bridge), not an invasion
             touching.append(m.id)
             chains.setdefault(chain_of[m.id], m.id)
         new = tuple(mid for chain, mid in sorted(chains.items()) if chain not in self._prev_chains)
@@ -281,6 +293,18 @@ class InfractionMonitor:
         self.events += [InfractionEvent(f, "red_light", lane) for lane in ev.red_lights]
         for mid in ev.lane_invasions:
             self.events.append(InfractionEvent(f, "lane_invasion", f"{self.roadmap.marking(mid).role} {mid}"))
+
+
+def _cos_to_line(line, point, yaw: float) -> float:
+    """cos of the angle between heading `yaw` and the line's tangent at the point nearest `point`."""
+    s = line.project(point)
+    a = line.interpolate(max(0.0, s - 0.5))
+    b = line.interpolate(min(line.length, s + 0.5))
+    dx, dy = b.x - a.x, b.y - a.y
+    norm = math.hypot(dx, dy)
+    if norm < 1e-9:
+        return 1.0
+    return (dx * math.cos(yaw) + dy * math.sin(yaw)) / norm
 
 
 def _is_red(tls_states: Mapping[str, str], tls_id: str, link_index: int) -> bool:

@@ -139,6 +139,10 @@ def _truncate_and_densify(path: np.ndarray, length_m: float, spacing_m: float) -
     return np.concatenate(points), np.concatenate(arcs)
 
 
+# Progress along the target's path may advance at most this many times the ego's own travel.
+JUMP_FACTOR = 1.5
+
+
 def route_progress(target_xy, ego_xy, end_gap_m: float, tolerance_m: float = 5.0) -> RouteProgress:
     """Distance-based route completion with details; see route_completion_distance."""
     target_xy, ego_xy = _as_xy("target_xy", target_xy), _as_xy("ego_xy", ego_xy)
@@ -162,38 +166,23 @@ def route_progress(target_xy, ego_xy, end_gap_m: float, tolerance_m: float = 5.0
 
     points, arcs = _truncate_and_densify(path, route_length, min(0.5, tolerance_m / 4.0))
     tol2 = tolerance_m * tolerance_m
-    last = len(points) - 1
-    reached = 0  # index of the furthest route point reached so far
-    covered = 0.0
-    chunk = 64
-    for p in ego_xy:
-        # The window: route points after `reached` that are all within tolerance of p, contiguously.
-        end = reached
-        while end < last:
-            d2 = np.sum((points[end + 1:end + 1 + chunk] - p) ** 2, axis=1)
-            far = np.nonzero(d2 > tol2)[0]
-            if len(far):
-                end += int(far[0])
-                break
-            end += len(d2)
-        window = points[reached:end + 1]
+    covered = 0.0  # arc length of the furthest route point reached so far
+    travelled = 0.0  # ego distance driven since it last was on the route
+    for k, p in enumerate(ego_xy):
+        if k:
+            travelled += float(np.linalg.norm(p - ego_xy[k - 1]))
+        # Progress may not run ahead of what the ego drove: a shortcut earns nothing.
+        lo = int(np.searchsorted(arcs, covered, side="left"))
+        hi = int(np.searchsorted(arcs, covered + JUMP_FACTOR * travelled + tolerance_m, side="right"))
+        window = points[lo:hi]
+        if not len(window):
+            continue
         d2 = np.sum((window - p) ** 2, axis=1)
         nearest = int(np.argmin(d2))
         if d2[nearest] > tol2:
             continue
-        i = reached + nearest
-        # Continuous arc length: foot of p on the nearer dense segment next to i, inside the window.
-        s, best_d2 = arcs[i], d2[nearest]
-        for a, b in ((i - 1, i), (i, i + 1)):
-            if a < reached or b > end:
-                continue
-            ab = points[b] - points[a]
-            t = float(np.clip(np.dot(p - points[a], ab) / max(float(np.dot(ab, ab)), 1e-18), 0.0, 1.0))
-            foot_d2 = float(np.sum((points[a] + t * ab - p) ** 2))
-            if foot_d2 < best_d2:
-                s, best_d2 = arcs[a] + t * (arcs[b] - arcs[a]), foot_d2
-        reached = i
-        covered = max(covered, float(s))
+        covered = max(covered, float(arcs[lo + nearest]))
+        travelled = 0.0
     return RouteProgress(route_length, covered, min(1.0, covered / route_length), False)
 
 
@@ -202,8 +191,9 @@ def route_completion_distance(target_xy, ego_xy, end_gap_m: float, tolerance_m: 
 
     The route is the polyline of all target positions (whole episode duration), cut end_gap_m short
     of its end so that a follower ending end_gap_m behind the target scores 1. Progress s advances
-    only through route points within tolerance_m of the ego sample being processed (samples in time
-    order), each step contiguous along the route, so cutting across the path earns nothing.
+    to route points within tolerance_m of an ego sample (samples in time order), but never by more
+    than JUMP_FACTOR times the distance the ego drove since it was last on the route (plus
+    tolerance_m), so cutting across the path earns nothing while a wide detour that rejoins does.
     Result = min(1, s / route_length). Degenerate route (path length <= end_gap_m): 1.0 if every ego
     sample stayed within tolerance_m of the polyline (ego start, target positions...), else 0.0.
     No ego samples: 0.0.

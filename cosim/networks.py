@@ -221,13 +221,17 @@ def _open_net(path: Path):
     return gzip.open(path, "rb") if gzipped else open(path, "rb")
 
 
-def network_stats(net: NetworkRef | Path | str) -> NetworkStats:
-    """Count junctions, roundabouts, traffic lights, edges and lane km with one streaming XML pass."""
+def network_stats(net: NetworkRef | Path | str, name: str | None = None) -> NetworkStats:
+    """Count junctions, roundabouts, traffic lights, edges and lane km with one streaming XML pass.
+
+    `name` labels the result; by default the NetworkRef's name, or the file name without .net.xml.
+    """
     if isinstance(net, NetworkRef):
-        name, path = net.name, net.path
+        path = net.path
+        name = name or net.name
     else:
         path = Path(net)
-        name = _strip_net_suffix(path.name)
+        name = name or _strip_net_suffix(path.name)
     junctions = roundabouts = tls = edges = 0
     lane_m = 0.0
     in_normal_edge = False

@@ -307,7 +307,7 @@ def _cached_from_net(path: str, mtime_ns: int, size: int) -> RoadMap:
 def box_polygon(box: OrientedBox):
     import shapely
 
-    return shapely.Polygon(box.corners())
+    return shapely.polygons(box.corners())
 
 
 # ---------------------------------------------------------------------- builders

@@ -149,6 +149,14 @@ class Traffic:
         self._passenger_edges.sort()
         if not self._passenger_edges:
             raise RouteError(f"{self.net_path}: network has no edge that passenger cars may use")
+        # Random routes stay in the largest strongly connected part, so that they can always go on
+        # (real OSM networks have one-way stubs and islands).
+        from .networks import strong_components
+
+        components = strong_components(self.net_path)
+        if components:
+            core = components[0]
+            self._passenger_edges = [e for e in self._passenger_edges if e in core]
         self._tls_ids = tuple(sorted(ts.trafficlight.getIDList()))
 
         t = s.target
@@ -306,6 +314,8 @@ class Traffic:
         while self._traffic_arrivals and self._traffic_arrivals[-1] <= now:
             self._traffic_arrivals.pop()
             self._add_background_vehicle()
+        if self.status.state == "running" and TARGET_ID not in ts.vehicle.getIDList():
+            self.status = TrafficStatus("target_vanished", now)
         if self.status.state == "running":
             self._apply_brakes(now)
             self._extend_route()

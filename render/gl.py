@@ -211,14 +211,73 @@ def _fast_renderer_class():
             color = np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1].copy()
             return color, depth
 
+        def _update_context(self, scene, flags):
+            # pyrender rescans every mesh and material texture each frame (tens of ms with a
+            # thousand tiles). Our scenes only ever add untextured meshes: diff when the count changes.
+            nodes = scene.mesh_nodes
+            if len(nodes) == self.__dict__.get("_cosim_mesh_count"):
+                return
+            meshes = {n.mesh for n in nodes}
+            for mesh in meshes - self._meshes:
+                for primitive in mesh.primitives:
+                    primitive._add_to_context()
+            for mesh in self._meshes - meshes:
+                for primitive in mesh.primitives:
+                    primitive.delete()
+            self._meshes = meshes
+            self._cosim_mesh_count = len(nodes)
+
+        def _forward_pass(self, scene, flags, seg_node_map=None):
+            # pyrender's pass sets ~15 uniforms and GL states per primitive; with flat, untextured,
+            # opaque vertex-coloured meshes only M changes, so bind the program once.
+            from pyrender.constants import ProgramFlags
+
+            self._configure_forward_pass_viewport(flags)
+            GL.glClearColor(*scene.bg_color)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            GL.glDisable(GL.GL_MULTISAMPLE)
+            GL.glDisable(GL.GL_BLEND)
+            GL.glEnable(GL.GL_CULL_FACE)
+            GL.glCullFace(GL.GL_BACK)
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+            V, P = self._get_camera_matrices(scene)
+            program = None
+            m_loc = -1
+            for node in self._sorted_mesh_nodes(scene):
+                mesh = node.mesh
+                if not mesh.is_visible:
+                    continue
+                pose = scene.get_pose(node)
+                for primitive in mesh.primitives:
+                    prog = self._get_primitive_program(primitive, flags, ProgramFlags.USE_MATERIAL)
+                    if prog is not program:
+                        prog._bind()
+                        prog.set_uniform("V", V)
+                        prog.set_uniform("P", P)
+                        prog.set_uniform("material.base_color_factor",
+                                         np.asarray(primitive.material.baseColorFactor, np.float32))
+                        m_loc = GL.glGetUniformLocation(prog._program_id, "M")
+                        program = prog
+                    GL.glUniformMatrix4fv(m_loc, 1, GL.GL_TRUE, np.ascontiguousarray(pose, np.float32))
+                    primitive._bind()
+                    if primitive.indices is not None:
+                        GL.glDrawElementsInstanced(primitive.mode, primitive.indices.size, GL.GL_UNSIGNED_INT,
+                                                   ctypes.c_void_p(0), 1)
+                    else:
+                        GL.glDrawArraysInstanced(primitive.mode, 0, len(primitive.positions), 1)
+            GL.glBindVertexArray(0)
+            if program is not None:
+                program._unbind()
+            GL.glFlush()
+            return self._read_main_framebuffer(scene, flags)
+
         def _sorted_mesh_nodes(self, scene):
-            # Opaque scenes only: near to far lets early depth rejection skip hidden fragments.
-            cam = scene.get_pose(scene.main_camera_node)[:3, 3]
-            nodes = [n for n in scene.mesh_nodes if n.mesh.is_visible]
-            key = self.__dict__.get("_cosim_sort_key")
-            if key is not None:
-                nodes.sort(key=lambda n: key(n, cam))
-            return nodes
+            # The session hands over the culled list, near to far (early depth rejection then skips
+            # hidden fragments); otherwise every visible node in a stable order (deterministic).
+            draw_list = self.__dict__.get("cosim_draw_list")
+            if draw_list is not None:
+                return draw_list
+            return sorted((n for n in scene.mesh_nodes if n.mesh.is_visible), key=lambda n: n.name or "")
 
     return FastRenderer
 

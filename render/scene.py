@@ -201,17 +201,16 @@ def build_scene_geometry(net_path: Path, seed: int, tile_size_m: float = TILE_SI
                for ix, iy in keys]
 
     per_tile: dict[tuple[int, int], list[MeshData]] = {k: [] for k in keys}
-    for key, square in zip(keys, squares):
-        per_tile[key].append(_ground_cells(square, rng))
+    tree = shapely.STRtree(squares)
     for polygon, z, colour in flat_layers:
         if polygon.is_empty:
             continue
-        tree = shapely.STRtree(squares)
         for i in tree.query(polygon, predicate="intersects"):
             part = _polygons_only(shapely.intersection(polygon, squares[i]))
             if not part.is_empty:
                 per_tile[keys[i]].append(flat_polygon(part, z, colour))
 
+    pieces.append(_ground_cells((gx0, gy0, gx1, gy1), rng))
     merged = MeshData.merge(pieces)
     if merged.n_triangles:
         centroids = merged.positions.reshape(-1, 3, 3).mean(axis=1)
@@ -220,13 +219,13 @@ def build_scene_geometry(net_path: Path, seed: int, tile_size_m: float = TILE_SI
         tx, ty = np.clip(tx, ix0, ix1 - 1), np.clip(ty, iy0, iy1 - 1)
         flat_index = (tx - ix0) * (iy1 - iy0) + (ty - iy0)
         order = np.argsort(flat_index, kind="stable")
+        vertex_order = (order[:, None] * 3 + np.arange(3)).ravel()
+        positions, colors = merged.positions[vertex_order], merged.colors[vertex_order]
         boundaries = np.searchsorted(flat_index[order], np.arange(len(keys) + 1))
         for i, key in enumerate(keys):
-            tri = order[boundaries[i]:boundaries[i + 1]]
-            if len(tri):
-                mask = np.zeros(merged.n_triangles, bool)
-                mask[tri] = True
-                per_tile[key].append(merged.select(mask))
+            a, b = 3 * boundaries[i], 3 * boundaries[i + 1]
+            if b > a:
+                per_tile[key].append(MeshData(positions[a:b], colors[a:b]))
 
     tiles = []
     for key in keys:
@@ -243,29 +242,28 @@ def _polygons_only(geom):
 
     if geom.is_empty:
         return geom
-    parts = [p for p in shapely.get_parts(geom) if p.geom_type in ("Polygon", "MultiPolygon") and p.area > 1e-4]
+    parts = [p for p in shapely.get_parts(geom) if p.geom_type == "Polygon" and p.area > 1e-4]
     if not parts:
         return shapely.Polygon()
-    return shapely.union_all(parts) if len(parts) > 1 else parts[0]
+    return shapely.MultiPolygon(parts) if len(parts) > 1 else parts[0]
 
 
-def _ground_cells(square, rng: np.random.Generator) -> MeshData:
-    """Grass in GROUND_CELL_M cells of slightly different shade, as one flat layer."""
-    x0, y0, x1, y1 = square.bounds
-    n = max(1, int(round((x1 - x0) / GROUND_CELL_M)))
-    xs = np.linspace(x0, x1, n + 1)
-    ys = np.linspace(y0, y1, n + 1)
-    gx, gy = np.meshgrid(xs[:-1], ys[:-1], indexing="ij")
-    gx, gy = gx.ravel(), gy.ravel()
-    step = xs[1] - xs[0]
-    a = np.stack([gx, gy], 1)
-    b = a + [step, 0]
-    c = a + [step, step]
-    d = a + [0, step]
-    tri2 = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
+def _ground_cells(bounds, rng: np.random.Generator) -> MeshData:
+    """Grass in GROUND_CELL_M cells of slightly different shade, over the whole ground rectangle."""
+    x0, y0, x1, y1 = bounds
+    x0, y0 = math.floor(x0 / GROUND_CELL_M) * GROUND_CELL_M, math.floor(y0 / GROUND_CELL_M) * GROUND_CELL_M
+    xs = np.arange(x0, x1, GROUND_CELL_M)
+    ys = np.arange(y0, y1, GROUND_CELL_M)
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    a = np.stack([gx.ravel(), gy.ravel()], 1)
+    b = a + [GROUND_CELL_M, 0]
+    c = a + [GROUND_CELL_M, GROUND_CELL_M]
+    d = a + [0, GROUND_CELL_M]
+    # the two triangles of a cell stay together so both land in the same tile
+    tri2 = np.stack([np.stack([a, b, c], 1), np.stack([a, c, d], 1)], 1).reshape(-1, 3, 2)
     tri3 = np.concatenate([tri2, np.full(tri2.shape[:2] + (1,), Z_GROUND)], axis=2)
-    shade = rng.uniform(0.9, 1.08, size=len(gx))
-    albedo = np.asarray(GRASS, float)[None] * np.concatenate([shade, shade])[:, None]
+    shade = np.repeat(rng.uniform(0.9, 1.08, size=len(a)), 2)
+    albedo = np.asarray(GRASS, float)[None] * shade[:, None]
     rgba = np.concatenate([np.clip(albedo, 0, 255), np.full((len(albedo), 1), 255.0)], 1).astype(np.uint8)
     return MeshData(tri3.reshape(-1, 3).astype(np.float32), np.repeat(rgba, 3, axis=0))
 
@@ -299,7 +297,12 @@ def _sample_along(boundary, spacing_m: tuple[float, float], rng: np.random.Gener
 
     points, tangents = [], []
     for line in shapely.get_parts(boundary):
-        length = line.length
+        xy = shapely.get_coordinates(line)
+        if len(xy) < 2:
+            continue
+        seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+        arc = np.concatenate([[0.0], np.cumsum(seg)])
+        length = arc[-1]
         if length < spacing_m[0]:
             continue
         steps = rng.uniform(*spacing_m, size=int(length / spacing_m[0]) + 2)
@@ -307,11 +310,9 @@ def _sample_along(boundary, spacing_m: tuple[float, float], rng: np.random.Gener
         s = s[(s > 0) & (s < length)]
         if len(s) == 0:
             continue
-        p = shapely.get_coordinates(shapely.line_interpolate_point(line, s))
-        ahead = shapely.get_coordinates(shapely.line_interpolate_point(line, np.minimum(s + 0.5, length)))
-        behind = shapely.get_coordinates(shapely.line_interpolate_point(line, np.maximum(s - 0.5, 0.0)))
-        t = ahead - behind
-        t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
+        p = np.column_stack([np.interp(s, arc, xy[:, 0]), np.interp(s, arc, xy[:, 1])])
+        k = np.clip(np.searchsorted(arc, s, side="right") - 1, 0, len(seg) - 1)
+        t = (xy[k + 1] - xy[k]) / np.maximum(seg[k], 1e-9)[:, None]
         points.append(p)
         tangents.append(t)
     if not points:
@@ -320,28 +321,56 @@ def _sample_along(boundary, spacing_m: tuple[float, float], rng: np.random.Gener
 
 
 class _Occupancy:
-    """Footprints placed so far, on a coarse grid, so objects do not overlap each other."""
+    """Footprints placed so far, on a coarse grid, so objects do not overlap each other.
 
-    def __init__(self, cell_m: float = 25.0):
+    Circles (poles, trees) are checked numerically; rectangles (buildings) with shapely.
+    """
+
+    def __init__(self, cell_m: float = 30.0):
         self.cell = cell_m
-        self.grid: dict[tuple[int, int], list] = {}
+        self.circles: dict[tuple[int, int], list[tuple[float, float, float]]] = {}
+        self.polygons: dict[tuple[int, int], list] = {}
 
-    def _cells(self, bounds):
-        x0, y0, x1, y1 = bounds
+    def _cells(self, x0, y0, x1, y1):
         for ix in range(math.floor(x0 / self.cell), math.floor(x1 / self.cell) + 1):
             for iy in range(math.floor(y0 / self.cell), math.floor(y1 / self.cell) + 1):
                 yield ix, iy
 
-    def free(self, footprint) -> bool:
-        return not any(footprint.intersects(other) for c in self._cells(footprint.bounds)
-                       for other in self.grid.get(c, ()))
+    def circle_free(self, x: float, y: float, r: float) -> bool:
+        import shapely
 
-    def add(self, footprint) -> None:
-        for c in self._cells(footprint.bounds):
-            self.grid.setdefault(c, []).append(footprint)
+        for c in self._cells(x - r, y - r, x + r, y + r):
+            for cx, cy, cr in self.circles.get(c, ()):
+                if (cx - x) ** 2 + (cy - y) ** 2 < (cr + r) ** 2:
+                    return False
+            polys = self.polygons.get(c)
+            if polys and shapely.dwithin(shapely.Point(x, y), polys, r).any():
+                return False
+        return True
+
+    def polygon_free(self, footprint) -> bool:
+        import shapely
+
+        x0, y0, x1, y1 = footprint.bounds
+        for c in self._cells(x0, y0, x1, y1):
+            polys = self.polygons.get(c)
+            if polys and shapely.intersects(footprint, polys).any():
+                return False
+            for cx, cy, cr in self.circles.get(c, ()):
+                if shapely.dwithin(footprint, shapely.Point(cx, cy), cr):
+                    return False
+        return True
+
+    def add_circle(self, x: float, y: float, r: float) -> None:
+        for c in self._cells(x - r, y - r, x + r, y + r):
+            self.circles.setdefault(c, []).append((x, y, r))
+
+    def add_polygon(self, footprint) -> None:
+        for c in self._cells(*footprint.bounds):
+            self.polygons.setdefault(c, []).append(footprint)
 
 
-def _oriented_polygons(geom):
+def _oriented_boundary(geom):
     """The outward side of a buffer's boundary is the right of travel once polygons are oriented."""
     import shapely
 
@@ -356,40 +385,41 @@ def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
     meshes: list[MeshData] = []
 
     # street lights on the pavement band, arm reaching over the road
-    points, tangents = _sample_along(_oriented_polygons(drivable.buffer(1.0, quad_segs=4)), (28.0, 40.0), rng)
-    ok = ~shapely.dwithin(drivable, shapely.points(points), 0.6) if len(points) else np.zeros(0, bool)
-    points, tangents = points[ok], tangents[ok]
+    points, tangents = _sample_along(_oriented_boundary(drivable.buffer(1.0, quad_segs=4)), (28.0, 40.0), rng)
+    if len(points):
+        ok = ~shapely.dwithin(drivable, shapely.points(points), 0.6)
+        points, tangents = points[ok], tangents[ok]
     if len(points):
         inward = np.column_stack([-tangents[:, 1], tangents[:, 0]])  # left of travel = toward the road
         yaw = np.arctan2(inward[:, 1], inward[:, 0])
         n = len(points)
         meshes.append(boxes(points, Z_PAVEMENT, np.tile([0.18, 0.18, 7.0], (n, 1)), yaw, POLE))
         meshes.append(boxes(points + 0.8 * inward, 6.9, np.tile([1.6, 0.14, 0.12], (n, 1)), yaw, POLE))
-        for p in points:
-            occupancy.add(shapely.Point(p).buffer(0.5, quad_segs=2))
+        for x, y in points:
+            occupancy.add_circle(x, y, 0.5)
 
     # buildings facing the street, set back from the road
     for setback, spacing in ((9.0, (16.0, 30.0)), (30.0, (20.0, 38.0))):
-        points, tangents = _sample_along(_oriented_polygons(drivable.buffer(setback, quad_segs=4)), spacing, rng)
+        points, tangents = _sample_along(_oriented_boundary(drivable.buffer(setback, quad_segs=4)), spacing, rng)
         n = len(points)
+        if n == 0:
+            continue
         frontage = rng.uniform(8.0, 18.0, n)
         depth = rng.uniform(8.0, 16.0, n)
         height = rng.uniform(5.0, 24.0, n) * np.where(rng.uniform(size=n) < 0.15, 1.8, 1.0)
         colour = FACADES[rng.integers(0, len(FACADES), n)] * rng.uniform(0.9, 1.05, (n, 1))
-        keep_rand = rng.uniform(size=n) < 0.8
-        outward = np.column_stack([tangents[:, 1], -tangents[:, 0]]) if n else np.zeros((0, 2))
+        keep = rng.uniform(size=n) < 0.8
+        outward = np.column_stack([tangents[:, 1], -tangents[:, 0]])
         centres = points + outward * (depth / 2.0)[:, None]
-        yaw = np.arctan2(tangents[:, 1], tangents[:, 0]) if n else np.zeros(0)
+        yaw = np.arctan2(tangents[:, 1], tangents[:, 0])
+        footprints = shapely.polygons(np.stack([_rect(centres[i], yaw[i], frontage[i], depth[i])
+                                                for i in range(n)]))
+        keep &= ~shapely.dwithin(drivable, footprints, 6.0)
         chosen = []
-        for i in range(n):
-            if not keep_rand[i]:
-                continue
-            corners = _rect(centres[i], yaw[i], frontage[i], depth[i])
-            footprint = shapely.Polygon(corners)
-            if shapely.dwithin(drivable, footprint, 6.0) or not occupancy.free(footprint):
-                continue
-            occupancy.add(footprint)
-            chosen.append(i)
+        for i in np.flatnonzero(keep):
+            if occupancy.polygon_free(footprints[i]):
+                occupancy.add_polygon(footprints[i])
+                chosen.append(i)
         if chosen:
             c = np.array(chosen)
             meshes.append(boxes(centres[c], Z_GROUND, np.column_stack([frontage[c], depth[c], height[c]]),
@@ -397,7 +427,7 @@ def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
 
     # trees in two loose rows, then a few scattered further back
     for setback, spacing in ((4.5, (8.0, 18.0)), (7.5, (10.0, 22.0)), (18.0, (14.0, 30.0))):
-        points, tangents = _sample_along(_oriented_polygons(drivable.buffer(setback, quad_segs=4)), spacing, rng)
+        points, tangents = _sample_along(_oriented_boundary(drivable.buffer(setback, quad_segs=4)), spacing, rng)
         n = len(points)
         if n == 0:
             continue
@@ -407,17 +437,15 @@ def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
         crown_h = rng.uniform(3.5, 7.0, n)
         trunk_h = rng.uniform(1.6, 2.8, n)
         crown_colour = CROWNS[rng.integers(0, len(CROWNS), n)] * rng.uniform(0.85, 1.1, (n, 1))
-        keep_rand = rng.uniform(size=n) < 0.85
-        near = shapely.dwithin(drivable, shapely.points(points), crown_r * 0 + 3.5)
+        keep = rng.uniform(size=n) < 0.85
+        # the crown (radius r) must stay 1.5 m clear of the drivable area
+        keep &= ~shapely.dwithin(drivable, shapely.points(points), crown_r + 1.5)
         chosen = []
-        for i in range(n):
-            if not keep_rand[i] or near[i]:
-                continue
-            footprint = shapely.Point(points[i]).buffer(crown_r[i] * 0.7, quad_segs=2)
-            if shapely.dwithin(drivable, footprint, 1.5) or not occupancy.free(footprint):
-                continue
-            occupancy.add(footprint)
-            chosen.append(i)
+        for i in np.flatnonzero(keep):
+            r = 0.7 * crown_r[i]
+            if occupancy.circle_free(points[i, 0], points[i, 1], r):
+                occupancy.add_circle(points[i, 0], points[i, 1], r)
+                chosen.append(i)
         if chosen:
             c = np.array(chosen)
             k = len(c)

@@ -152,16 +152,26 @@ def _straight_through(crossing):
     return [(x, -4.8, 0.0) for x in np.arange(x_stop - 20.0, x_stop + 15.0, 1.0)]
 
 
-def _right_turn(crossing):
-    via = crossing.lane(next(l.via_lane_id for l in crossing.tls_links["WC_0"] if l.to_lane_id == "CS_0"))
-    (x_stop, _), _ = crossing.stop_lines["WC_0"]
-    pts = [(x, -4.8, 0.0) for x in np.arange(x_stop - 20.0, x_stop, 1.0)]
-    cl = via.centerline
-    for a, b in zip(cl[:-1], cl[1:]):
-        yaw = float(np.arctan2(*(b - a)[::-1]))
-        pts += [(*(a + t * (b - a)), yaw) for t in np.linspace(0.0, 1.0, 4, endpoint=False)]
-    pts += [(cl[-1][0], y, -np.pi / 2) for y in np.arange(cl[-1][1], cl[-1][1] - 15.0, -1.0)]
+def _turn(crossing, from_lane="WC_0", to_lane="CS_0"):
+    """Drive along `from_lane`, then the internal lanes of its link to `to_lane`, then 15 m of it."""
+    link = next(l for l in crossing.tls_links[from_lane] if l.to_lane_id == to_lane)
+    (x_stop, _), _ = crossing.stop_lines[from_lane]
+    y_lane = float(crossing.lane(from_lane).centerline[-1][1])
+    pts = [(x, y_lane, 0.0) for x in np.arange(x_stop - 20.0, x_stop, 1.0)]
+    path = [crossing.lane(v).centerline for v in link.via_chain] + [crossing.lane(to_lane).centerline]
+    cl = np.vstack(path)
+    cl = cl[np.r_[True, np.linalg.norm(np.diff(cl, axis=0), axis=1) > 1e-6]]
+    arc = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(cl, axis=0), axis=1))]
+    for s in np.arange(0.0, min(arc[-1], arc[-1] - crossing.lane(to_lane).length_m + 15.0), 0.7):
+        i = min(int(np.searchsorted(arc, s, side="right")) - 1, len(cl) - 2)
+        a, b = cl[i], cl[i + 1]
+        p = a + (s - arc[i]) / (arc[i + 1] - arc[i]) * (b - a)
+        pts.append((p[0], p[1], float(np.arctan2(*(b - a)[::-1]))))
     return pts
+
+
+def _right_turn(crossing):
+    return _turn(crossing, "WC_0", "CS_0")
 
 
 def test_red_light_counts_on_red_not_on_green(crossing):
@@ -183,6 +193,32 @@ def test_red_light_uses_the_link_actually_taken(crossing):
     right_red = _states(crossing, "WC_0", {"CS_0"})
     assert _drive(InfractionMonitor(crossing), crossing, _right_turn(crossing), right_red) == 1
     assert _drive(InfractionMonitor(crossing), crossing, _straight_through(crossing), right_red) == 0
+
+
+def test_red_light_left_turn_through_internal_junction(crossing):
+    # WC_1 goes straight (CE_1) or left (CN_0); the left turn waits on an internal junction lane
+    link = next(l for l in crossing.tls_links["WC_1"] if l.to_lane_id == "CN_0")
+    assert len(link.via_chain) == 2
+    left_red = _states(crossing, "WC_1", {"CN_0"})
+    straight_red = _states(crossing, "WC_1", {"CE_1"})
+    left = _turn(crossing, "WC_1", "CN_0")
+    ahead = _turn(crossing, "WC_1", "CE_1")
+    assert _drive(InfractionMonitor(crossing), crossing, left, left_red) == 1
+    assert _drive(InfractionMonitor(crossing), crossing, left, straight_red) == 0
+    assert _drive(InfractionMonitor(crossing), crossing, ahead, straight_red) == 1
+    assert _drive(InfractionMonitor(crossing), crossing, ahead, left_red) == 0
+
+
+def test_divider_tip_at_junction_exit_is_graced(crossing):
+    tip = crossing.marking("div:CE_0|CE_1").polyline[0]  # divider starts where CE leaves the junction
+    mon = InfractionMonitor(crossing)
+    ev = mon.update(0, car(tip[0] - 2.25 + 1.0, tip[1]))  # footprint covers the first 1 m of it
+    assert "div:CE_0|CE_1" not in ev.touching_markings and mon.counts.lane_invasions == 0
+    mon.update(1, car(tip[0] + 5.0, tip[1]))  # further along: a real invasion
+    assert mon.counts.lane_invasions == 1
+    strict = InfractionMonitor(crossing, InfractionSettings(divider_exit_grace_m=0.0))
+    strict.update(0, car(tip[0] - 2.25 + 1.0, tip[1]))
+    assert strict.counts.lane_invasions == 1
 
 
 def test_reversing_over_a_stop_line_is_not_a_red_light(crossing):

@@ -1,3 +1,4 @@
+import dataclasses
 import gzip
 import math
 import subprocess
@@ -104,19 +105,21 @@ def test_roundabout_rings_are_round_with_expected_lanes(name, lanes, radius_m):
     (ring,) = net.getRoundabouts()
     assert all(net.getEdge(e).getLaneNumber() == lanes for e in ring.getEdges())
     mean_r, spread = _ring_geometry(net, ring)
-    # Lane centre lines lie on circles around the design radius (two lanes: +-1.65 m).
-    assert mean_r == pytest.approx(radius_m, abs=1.0)
-    assert spread < 1.7 * lanes + 0.5
+    # Lane centre lines lie on circles around the design radius (two lanes: at +-1.65 m).
+    assert mean_r == pytest.approx(radius_m, abs=0.5)
+    assert spread < 3.3 * (lanes - 1) + 0.5
 
 
 def test_town_roundabouts_are_round():
     net = sumolib.net.readNet(str(resolve_network("town").path))
     rings = net.getRoundabouts()
     assert len(rings) == 2
+    radii = []
     for ring in rings:
         mean_r, spread = _ring_geometry(net, ring)
-        assert 20.0 <= mean_r <= 26.0
-        assert spread < 2.0
+        radii.append(mean_r)
+        assert spread < 0.5
+    assert sorted(radii) == pytest.approx([22.0, 25.0], abs=0.5)
 
 
 @pytest.mark.parametrize("name", BUILTINS)
@@ -131,7 +134,7 @@ def test_builtin_lane_widths_speeds_and_edge_lengths(name):
             # Room to start the ego 10-20 m behind the target on any first edge.
             assert edge.getLength() >= 60.0, edge.getID()
     assert max(e.getSpeed() for e in net.getEdges()) == pytest.approx(13.89)
-    assert not net.hasNode("") and all(not n.getType() == "dead_end" for n in net.getNodes())
+    assert all(n.getType() != "dead_end" for n in net.getNodes())
 
 
 def test_grid_has_two_lane_streets_and_signals_at_inner_junctions():
@@ -147,6 +150,8 @@ def test_sumo_a10kw_resolves_and_has_a_roundabout():
     assert ref.path.parent.name == "A10KW"
     stats = network_stats(ref)
     assert stats.name == "sumo:A10KW"
+    assert network_stats(ref.path) == dataclasses.replace(stats, name="osm")  # named after the file
+    assert network_stats(ref.path, name="A10KW").name == "A10KW"
     assert stats.roundabouts >= 1
     assert stats.junctions > 50 and stats.lane_km > 10
     # A motorway junction cut out of a larger map: it has dead ends, so it is not strongly connected.

@@ -14,7 +14,6 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from ..ego import Control, EgoState
 from ..geometry import unwrap_near, wrap_angle
@@ -30,7 +29,7 @@ _PATTERN_PROBES = 24
 class MPCResult:
     control: Control  # the first step of the plan, to apply for one simulation step
     controls: np.ndarray  # (H, 2) throttle, steer
-    predicted_states: np.ndarray  # (H+1, 4) x, y, yaw, v: the nonlinear model rolled out under `controls`
+    predicted_states: np.ndarray  # (H+1, 4) x, y, yaw, v as the QP predicts them (linearised model)
     status: str  # cvxpy status of the last QP (or "fallback: <why>")
     ok: bool
     cost: float  # QP objective of the last SQP iteration (nan on fallback)
@@ -112,21 +111,25 @@ class MPCController:
             if stats is not None:
                 solver_time += float(stats.solve_time or 0.0)
                 solver_iters += int(stats.num_iters or 0)
-            u_val = self._u.value
-            if status not in _OK_STATUSES or u_val is None or not np.all(np.isfinite(u_val)):
+            if status not in _OK_STATUSES:
                 break
-            controls = self._clip_controls(np.asarray(u_val, dtype=float), prev[1])
-            accepted = (controls, status, float(self._problem.value))
+            u_val = np.stack([np.asarray(c.value, dtype=float) for c in self._controls], axis=1)
+            x_val = np.stack([np.asarray(x.value, dtype=float) for x in self._states], axis=1)
+            if not (np.all(np.isfinite(u_val)) and np.all(np.isfinite(x_val))):
+                status = "non-finite solution"
+                break
+            controls = self._clip_controls(u_val)
+            accepted = (controls, x_val, status, float(self._problem.value) + self._cost_constant)
         if accepted is None:
             return self._fallback(ego, target, f"fallback: {status}", t_start, solver_time, solver_iters)
 
-        controls, status, cost = accepted
+        controls, predicted, status, cost = accepted
         self._plan = controls.copy()
         self._plan_age_s = 0.0
         self._last_applied = controls[0].copy()
         result = MPCResult(
             control=Control(throttle=float(controls[0, 0]), steer=float(controls[0, 1])),
-            controls=controls, predicted_states=self._rollout(x0, controls), status=status, ok=True,
+            controls=controls, predicted_states=predicted, status=status, ok=True,
             cost=cost, solve_time_s=time.perf_counter() - t_start, solver_time_s=solver_time,
             iterations=solver_iters, fallback=False)
         self.last_result = result
@@ -149,79 +152,95 @@ class MPCController:
         return a_nz, b_nz
 
     def _build(self) -> None:
+        """The QP, built once. Per solve only the packed parameter vector changes.
+
+        Written for cvxpy's per-solve overhead, which exceeds Clarabel's own time at this size:
+        - one Variable per state/control channel, so quadratic costs are quad_forms of bare Variables
+          with constant matrices (cvxpy adds no auxiliary variable for those);
+        - every parameter-dependent linear cost term sits in one scalar epigraph variable, so the
+          objective cvxpy re-evaluates after each solve is a handful of nodes;
+        - all equalities in one constraint and all inequalities in another (dual unpacking is per
+          constraint object);
+        - one packed Parameter (cvxpy validates each Parameter on assignment).
+        """
         cp = self._cp
         cfg = self.config
         H = self.horizon
-        # One Variable per state and control channel, so the quadratic costs are quad_forms of bare
-        # Variables with constant matrices: cvxpy then adds no auxiliary variables for them.
         states = [cp.Variable(H + 1, name=n) for n in ("x", "y", "yaw", "v")]
         controls = [cp.Variable(H, name=n) for n in ("throttle", "steer")]
         self._states, self._controls = states, controls
         px, py, yaw, v = states
         thr, steer = controls
 
-        # All per-step data live in one packed Parameter: cvxpy validates each Parameter on
-        # assignment, and one assignment per solve is measurably cheaper than twenty.
-        shapes = {"x0": (4,), "c": (H, 4), "ref_xy": (H, 2), "los": (H, 2), "los_offset": (H,),
-                  "yaw_ref": (H,), "v_ref": (H,), "yaw_bar": (H,), "prev_u": (2,)}
-        shapes.update({f"A{i}{j}": (H,) for i, j in zip(*np.nonzero(self._a_pattern))})
-        shapes.update({f"B{i}{m}": (H,) for i, m in zip(*np.nonzero(self._b_pattern))})
-        self._slices: dict[str, tuple[slice, tuple[int, ...]]] = {}
-        offset = 0
-        for key, shape in shapes.items():
-            size = int(np.prod(shape))
-            self._slices[key] = (slice(offset, offset + size), shape)
-            offset += size
-        self._theta = cp.Parameter(offset, name="mpc_data")
-        self._theta_value = np.zeros(offset)
-        view = {key: (self._theta[sl] if len(shape) == 1 else cp.reshape(self._theta[sl], shape, order="C"))
-                for key, (sl, shape) in self._slices.items()}
-        self._p_x0, self._p_c, self._p_ref_xy = view["x0"], view["c"], view["ref_xy"]
-        self._p_los, self._p_los_offset = view["los"], view["los_offset"]
-        self._p_yaw_ref, self._p_v_ref, self._p_yaw_bar, self._p_prev_u = (
-            view["yaw_ref"], view["v_ref"], view["yaw_bar"], view["prev_u"])
-        self._p_a = {(int(i), int(j)): view[f"A{i}{j}"] for i, j in zip(*np.nonzero(self._a_pattern))}
-        self._p_b = {(int(i), int(m)): view[f"B{i}{m}"] for i, m in zip(*np.nonzero(self._b_pattern))}
+        a_keys = [(int(i), int(j)) for i, j in zip(*np.nonzero(self._a_pattern))]
+        b_keys = [(int(i), int(m)) for i, m in zip(*np.nonzero(self._b_pattern))]
+        sizes = {"x0": 4, "prev_u": 2, **{f"c{i}": H for i in range(4)},
+                 **{f"A{i}{j}": H for i, j in a_keys}, **{f"B{i}{m}": H for i, m in b_keys},
+                 "ref_x": H, "ref_y": H, "los_x": H, "los_y": H, "los_offset": H,
+                 "yaw_ref": H, "v_ref": H, "yaw_bar": H}
+        self._slices: dict[str, slice] = {}
+        start = 0
+        for key, size in sizes.items():
+            self._slices[key] = slice(start, start + size)
+            start += size
+        self._theta = cp.Parameter(start, name="mpc_data")
+        self._theta_value = np.zeros(start)
+        p = {key: self._theta[sl] for key, sl in self._slices.items()}
 
-        constraints = [states[i][0] == self._p_x0[i] for i in range(4)]
+        equalities = [cp.hstack(states)[:: H + 1] - p["x0"]]  # the first element of each channel
         for i in range(4):
-            rhs = self._p_c[:, i]
-            for (r, j), a in self._p_a.items():
+            rhs = p[f"c{i}"]
+            for r, j in a_keys:
                 if r == i:
-                    rhs = rhs + cp.multiply(a, states[j][:-1])
-            for (r, m), b in self._p_b.items():
+                    rhs = rhs + cp.multiply(p[f"A{r}{j}"], states[j][:-1])
+            for r, m in b_keys:
                 if r == i:
-                    rhs = rhs + cp.multiply(b, controls[m])
-            constraints.append(states[i][1:] == rhs)
+                    rhs = rhs + cp.multiply(p[f"B{r}{m}"], controls[m])
+            equalities.append(states[i][1:] - rhs)
 
         lo, hi = self.throttle_bounds
-        d_steer = steer - cp.hstack([self._p_prev_u[1:2], steer[:-1]])
+        d_steer = steer - cp.hstack([p["prev_u"][1:2], steer[:-1]])
         steer_step_max = np.full(H, cfg.max_steer_rate_per_s * self.dt)
         steer_step_max[0] = cfg.max_steer_rate_per_s * self.step_s  # applied commands change every step_s
-        constraints += [
-            thr >= lo, thr <= hi, steer >= -1.0, steer <= 1.0,
-            # Two-sided linear rows rather than cp.abs: no epigraph variables for the solver.
-            d_steer <= steer_step_max, -d_steer <= steer_step_max,
-            v[1:] >= 0.0,
+        inequalities = [  # each expression <= 0
+            lo - thr, thr - hi, -1.0 - steer, steer - 1.0,
+            d_steer - steer_step_max, -d_steer - steer_step_max,
+            -v[1:],
         ]
         if cfg.trust_region_yaw_rad > 0:
-            yaw_dev = yaw[1:] - self._p_yaw_bar
-            constraints += [yaw_dev <= cfg.trust_region_yaw_rad, -yaw_dev <= cfg.trust_region_yaw_rad]
+            yaw_dev = yaw[1:] - p["yaw_bar"]
+            inequalities += [yaw_dev - cfg.trust_region_yaw_rad, -yaw_dev - cfg.trust_region_yaw_rad]
+        # w3 |v - v_ref| through an epigraph variable.
+        speed_excess = cp.Variable(H, name="speed_error_bound")
+        inequalities += [v[1:] - p["v_ref"] - speed_excess, p["v_ref"] - v[1:] - speed_excess]
 
-        # sum_k w (s_k - r_k)^2 = w s'Ms - 2 w r's + w r'r; the constant r'r is added back in numpy.
-        future = sp.diags(np.r_[0.0, np.ones(H)])  # k = 1..H; k = 0 is fixed by x0
-        diff = sp.eye(H) - sp.eye(H, k=-1)  # first differences; the first row is completed by prev_u
-        rate_form = (diff.T @ diff).tocsc()
-        cost = (cfg.position_weight * (cp.quad_form(px, future) - 2 * self._p_ref_xy[:, 0] @ px[1:]
-                                       + cp.quad_form(py, future) - 2 * self._p_ref_xy[:, 1] @ py[1:])
-                + cfg.yaw_weight * (cp.quad_form(yaw, future) - 2 * self._p_yaw_ref @ yaw[1:])
-                + cfg.velocity_weight * cp.sum(cp.abs(v[1:] - self._p_v_ref))
-                + cfg.steer_rate_weight * (cp.quad_form(steer, rate_form) - 2 * self._p_prev_u[1] * steer[0])
-                + cfg.throttle_rate_weight * (cp.quad_form(thr, rate_form) - 2 * self._p_prev_u[0] * thr[0]))
+        # sum_k w (s_k - r_k)^2 = w s'Ms - 2 w r's + w r'r: the quadratic part on the Variable, the
+        # linear part in `linear_cost`, the constant r'r added back in numpy (_cost_constant).
+        # Dense: cvxpy re-evaluates the objective after every solve, and dense 11x11 is faster there.
+        future = np.diag(np.r_[0.0, np.ones(H)])  # k = 1..H; k = 0 is fixed by x0
+        diff = np.eye(H) - np.eye(H, k=-1)  # first differences; the first row is completed by prev_u
+        rate_form = diff.T @ diff
+        linear_cost = cp.Variable(name="linear_cost")
+        equalities.append(cp.reshape(
+            linear_cost
+            + 2 * cfg.position_weight * (p["ref_x"] @ px[1:] + p["ref_y"] @ py[1:])
+            + 2 * cfg.yaw_weight * (p["yaw_ref"] @ yaw[1:])
+            + 2 * cfg.steer_rate_weight * (p["prev_u"][1] * steer[0])
+            + 2 * cfg.throttle_rate_weight * (p["prev_u"][0] * thr[0]), (1,), order="C"))
+        cost = (cfg.position_weight * (cp.quad_form(px, future) + cp.quad_form(py, future))
+                + cfg.yaw_weight * cp.quad_form(yaw, future)
+                + cfg.steer_rate_weight * cp.quad_form(steer, rate_form)
+                + cfg.throttle_rate_weight * cp.quad_form(thr, rate_form)
+                + cfg.velocity_weight * cp.sum(speed_excess)
+                + linear_cost)
         if cfg.range_weight > 0:
-            along_los = cp.multiply(self._p_los[:, 0], px[1:]) + cp.multiply(self._p_los[:, 1], py[1:])
-            cost = cost + cfg.range_weight * cp.sum_squares(along_los - self._p_los_offset)
-        self._problem = cp.Problem(cp.Minimize(cost), constraints)
+            # Released code's (|p_ref - p| - d_safe)^2, linearised along the planned line of sight.
+            range_error = cp.Variable(H, name="range_error")
+            equalities.append(range_error - (cp.multiply(p["los_x"], px[1:]) + cp.multiply(p["los_y"], py[1:])
+                                             - p["los_offset"]))
+            cost = cost + cfg.range_weight * cp.sum_squares(range_error)
+        self._problem = cp.Problem(cp.Minimize(cost),
+                                   [cp.hstack(equalities) == 0, cp.hstack(inequalities) <= 0])
         # Presolve off keeps Clarabel's data-update path (no re-allocation between solves).
         self._solver_opts = {"presolve_enable": False}
 
@@ -291,26 +310,31 @@ class MPCController:
 
         put = self._put
         put("x0", x0)
-        for i, j in self._p_a:
+        put("prev_u", prev)
+        for i in range(4):
+            put(f"c{i}", c_vals[:, i])
+        for i, j in zip(*np.nonzero(self._a_pattern)):
             put(f"A{i}{j}", a_vals[:, i, j])
-        for i, m in self._p_b:
+        for i, m in zip(*np.nonzero(self._b_pattern)):
             put(f"B{i}{m}", b_vals[:, i, m])
-        put("c", c_vals)
-        put("ref_xy", target_xy - offset)
-        put("los", los_unit)
+        ref_xy = target_xy - offset
+        put("ref_x", ref_xy[:, 0])
+        put("ref_y", ref_xy[:, 1])
+        put("los_x", los_unit[:, 0])
+        put("los_y", los_unit[:, 1])
         put("los_offset", np.sum(los_unit * target_xy, axis=1) - d_safe)
         put("yaw_ref", np.full(H, yaw_ref))
         put("v_ref", np.full(H, tv))
         put("yaw_bar", yaw_bar)
-        put("prev_u", prev)
         self._theta.value = self._theta_value.copy()
+        self._cost_constant = (cfg.position_weight * float(np.sum(ref_xy ** 2)) + cfg.yaw_weight * H * yaw_ref ** 2
+                               + cfg.steer_rate_weight * prev[1] ** 2 + cfg.throttle_rate_weight * prev[0] ** 2)
         return xs
 
     def _put(self, key: str, value) -> None:
-        sl, _ = self._slices[key]
-        self._theta_value[sl] = np.ravel(value)  # row-major, matching the reshape views
+        self._theta_value[self._slices[key]] = value
 
-    def _clip_controls(self, u: np.ndarray, prev_steer: float) -> np.ndarray:
+    def _clip_controls(self, u: np.ndarray) -> np.ndarray:
         lo, hi = self.throttle_bounds
         out = u.copy()
         out[:, 0] = np.clip(out[:, 0], lo, hi)

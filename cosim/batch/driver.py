@@ -1,0 +1,137 @@
+"""run_suite: decide what is left to run, run it on a backend, record each outcome, write table and report.
+
+Output folder:
+    suite.yaml                the suite as read (for the record)
+    episodes/<id>/            one folder per episode (cosim.runner.run: complete or absent)
+    results/<id>.json         one-line record per episode (temp+rename), the source of truth for resume
+    results.csv, results.parquet, report.md, report.html, figures/*.png   rebuilt from the records
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+import yaml
+
+from ..errors import UserError
+from .results import OK, build_table, is_finished, make_record, read_records, write_record, write_table
+from .suite import Suite
+from .worker import EpisodeTask
+
+BACKENDS = ("local", "ray")
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    out_dir: Path
+    n_episodes: int
+    n_skipped: int  # finished in an earlier run with the same configuration
+    n_run: int
+    n_failed: int  # of all episodes, after this run
+    wall_s: float
+    table_csv: Path
+    table_parquet: Path
+    report_md: Path
+    report_html: Path
+
+    @property
+    def ok(self) -> bool:
+        return self.n_failed == 0
+
+
+def default_out_dir(suite: Suite) -> Path:
+    return Path("runs") / "batch" / suite.name
+
+
+def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int = 1, backend: str = "local",
+              ray_address: Optional[str] = None, progress: bool = False) -> BatchResult:
+    """Run every episode not already finished (failed ones run again); see docs/batch.md."""
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise UserError(f"--workers must be an integer >= 1, got {workers!r}")
+    if backend not in BACKENDS:
+        raise UserError(f"--backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    if backend == "ray":
+        from .ray_backend import import_ray
+
+        import_ray()  # fail with the install hint before anything is written
+    out = Path(out_dir) if out_dir is not None else default_out_dir(suite)
+    out = out.resolve()
+    episodes_dir, results_dir = out / "episodes", out / "results"
+    episodes_dir.mkdir(parents=True, exist_ok=True)
+    results_dir.mkdir(parents=True, exist_ok=True)
+    _write_text(out / "suite.yaml", yaml.safe_dump(suite.raw, sort_keys=False))
+
+    records = read_records(results_dir)
+    todo = [spec for spec in suite.episodes if not is_finished(records.get(spec.episode_id), spec, episodes_dir)]
+    by_id = {spec.episode_id: spec for spec in todo}
+    tasks = [EpisodeTask(spec.episode_id, spec.scenario, str(episodes_dir / spec.episode_id)) for spec in todo]
+    n_skipped = len(suite.episodes) - len(todo)
+
+    bar = _progress(len(suite.episodes), n_skipped, suite.name, progress)
+    failed_now = 0
+    start = time.monotonic()
+
+    def on_outcome(task: EpisodeTask, outcome: dict) -> None:
+        nonlocal failed_now
+        spec = by_id[task.episode_id]
+        previous = records.get(spec.episode_id)
+        attempt = (previous or {}).get("attempt", 0) + 1
+        record = make_record(spec, outcome, backend, attempt)
+        write_record(results_dir, record)
+        records[spec.episode_id] = record
+        if record["batch_status"] != OK:
+            failed_now += 1
+            bar.write(f"cosim batch: {spec.episode_id}: {record['batch_status']}: {record['error']}", file=sys.stderr)
+        bar.set_postfix(failed=failed_now, refresh=False)
+        bar.update(1)
+
+    try:
+        if backend == "local":
+            from .local_pool import run_local
+
+            run_local(tasks, on_outcome, workers, suite.recycle_after, suite.timeout_s)
+        else:
+            from .ray_backend import run_ray
+
+            run_ray(tasks, on_outcome, workers, suite.recycle_after, suite.timeout_s, ray_address)
+    finally:
+        bar.close()
+        wall_s = time.monotonic() - start
+        # Also after Ctrl-C: the table and report show what is done so far.
+        paths = finalize(suite, out, run_info={"backend": backend, "workers": workers,
+                                                "episodes run now": len(tasks), "skipped (already done)": n_skipped,
+                                                "wall time of this run": f"{wall_s:.1f} s"})
+    csv_path, parquet_path, md_path, html_path = paths
+    records = read_records(results_dir)
+    n_failed = sum(1 for spec in suite.episodes if (records.get(spec.episode_id) or {}).get("batch_status") != OK)
+    return BatchResult(out, len(suite.episodes), n_skipped, len(tasks), n_failed, round(wall_s, 3),
+                       csv_path, parquet_path, md_path, html_path)
+
+
+def finalize(suite: Suite, out_dir: Path, run_info: Optional[dict] = None):
+    """Rebuild results.csv/.parquet and report.md/.html from the records on disk."""
+    from .report import write_report
+
+    records = read_records(out_dir / "results")
+    table = build_table(suite, records)
+    csv_path, parquet_path = write_table(table, out_dir)
+    report = write_report(suite, table, records, out_dir, run_info)
+    return csv_path, parquet_path, report.markdown, report.html
+
+
+def _progress(total: int, initial: int, name: str, enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, desc=name, unit="ep", file=sys.stderr, disable=not enabled,
+                dynamic_ncols=True, smoothing=0.1)
+
+
+def _write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)

@@ -1,0 +1,107 @@
+"""The `cosim` command: exit codes, one-line errors, outputs. Runs the real installed entry point."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def cosim(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "cosim", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd, timeout=300)
+
+
+def assert_user_error(proc, *needles):
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert "Traceback" not in proc.stderr
+    for needle in needles:
+        assert needle in lines[0], lines[0]
+
+
+def scenario_file(tmp_path, text, name="s.yaml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+BASE = "name: t\nnetwork: roundabout\nduration_s: 3\n"
+
+
+@pytest.mark.parametrize("text, needles", [
+    ("name: t\nnetwork: [roundabout\n", ["s.yaml", "malformed YAML"]),
+    (BASE + "targte: {}\n", ["targte: unknown key", "did you mean 'target'"]),
+    (BASE + "seed: many\n", ["seed: expected an integer", "'many'"]),
+    (BASE.replace("duration_s: 3", "duration_s: -5"), ["duration_s: must be > 0"]),
+    (BASE + "step_s: 0\n", ["step_s: must be > 0"]),
+    ("name: t\nnetwork: no_such_net\n", ["no_such_net"]),
+    ("name: t\nnetwork: sumo:NoSuchFolder\n", ["sumo:NoSuchFolder"]),
+    ("name: t\nnetwork: missing.net.xml\n", ["missing.net.xml"]),
+    (BASE + "target: {route: [oE_rE, not_an_edge]}\n", ["target.route[1]", "not_an_edge"]),
+])
+def test_bad_input_exits_2_with_one_line(tmp_path, text, needles):
+    assert_user_error(cosim("run", scenario_file(tmp_path, text), "--out", tmp_path / "out"), *needles)
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_scenario_and_non_network_file(tmp_path):
+    assert_user_error(cosim("run", tmp_path / "none.yaml"), "none.yaml", "not found")
+    fake = tmp_path / "fake.net.xml"
+    fake.write_text("<routes><vehicle id='x'/></routes>")
+    assert_user_error(cosim("run", scenario_file(tmp_path, f"name: t\nnetwork: {fake.name}\n")), "fake.net.xml")
+    garbage = tmp_path / "garbage.net.xml"
+    garbage.write_bytes(b"\x00\x01not xml at all")
+    assert_user_error(cosim("run", scenario_file(tmp_path, f"name: t\nnetwork: {garbage.name}\n")), "garbage.net.xml")
+
+
+def test_impossible_route(tmp_path, two_islands_net):
+    p = scenario_file(tmp_path, f"name: t\nnetwork: {two_islands_net}\nduration_s: 3\ntarget: {{route: [A, B]}}\n")
+    assert_user_error(cosim("run", p, "--out", tmp_path / "o"), "target.route[1]", "cannot be reached")
+
+
+def test_bad_override(tmp_path):
+    p = scenario_file(tmp_path, BASE)
+    assert_user_error(cosim("run", p, "--set", "ego.modle=bicycle"), "ego.modle: unknown key", "ego.model")
+    assert_user_error(cosim("run", p, "--set", "seed"), "expected KEY=VALUE")
+
+
+def test_networks_table():
+    proc = cosim("networks")
+    assert proc.returncode == 0, proc.stderr
+    out = proc.stdout
+    for name in ("roundabout", "roundabout2", "grid", "town", "sumo:A10KW", "sumo:DRT"):
+        assert name in out
+    header = out.splitlines()[0].lower()
+    for col in ("junctions", "roundabouts", "traffic lights", "km"):
+        assert col in header
+
+
+def test_run_writes_a_complete_output_dir(tmp_path):
+    out = tmp_path / "run"
+    proc = cosim("run", REPO / "scenarios" / "roundabout.yaml", "--set", "duration_s=8", "--set", "seed=4",
+                 "--out", out)
+    assert proc.returncode == 0, proc.stderr
+    printed = json.loads(proc.stdout.strip().splitlines()[-1])
+    summary = json.loads((out / "summary.json").read_text())
+    assert printed["seed"] == summary["seed"] == 4
+    for key in ("status", "route_completion", "route_completion_distance", "infraction_score", "driving_score",
+                "mte", "cd", "collisions", "lane_invasions", "mpc_failures", "seed"):
+        assert key in summary
+    for key in ("route_completion", "route_completion_distance", "infraction_score", "driving_score"):
+        assert 0.0 <= summary[key] <= 1.0
+    for name in ("log.npz", "trajectory.png", "run.sumocfg", "scenario.yaml", "sumo.log"):
+        assert (out / name).is_file(), name
+    log = np.load(out / "log.npz")
+    assert len(log["frame"]) == 80
+    for col in ("ego_x", "ego_y", "ego_yaw", "ego_v", "target_x", "target_v", "throttle", "steer",
+                "label_throttle", "label_steer"):
+        assert col in log.files
+    assert "roundabout.net.xml" in (out / "run.sumocfg").read_text()
+    assert "Warning" not in proc.stderr  # SUMO's chatter stays in sumo.log
+    assert [p.name for p in tmp_path.iterdir()] == ["run"]  # no temp dirs left behind

@@ -1,0 +1,122 @@
+"""The libsumo adapter, on real SUMO."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cosim.errors import RouteError, SumoError
+from cosim.ego import EgoState
+from cosim.networks import resolve_network
+from cosim.scenario import scenario_from_dict
+from cosim.traffic import EGO_ID, TARGET_ID, Traffic
+
+
+def make_traffic(tmp_path, **over):
+    s = scenario_from_dict({"name": "t", "network": "roundabout", "seed": 1, "duration_s": 200.0, **over})
+    return Traffic(s, resolve_network(s.network).path, tmp_path / "sumo.log"), s
+
+
+def drive(traffic, n, ego=None):
+    states = []
+    for k in range(n):
+        traffic.mirror_ego(ego or traffic.ego_start)
+        traffic.step()
+        states.append(traffic.target_state())
+    return states
+
+
+def test_random_route_never_runs_out(tmp_path):
+    traffic, s = make_traffic(tmp_path)
+    with traffic:
+        states = drive(traffic, 2000)  # 200 s: longer than any single random leg
+    assert traffic.status.state == "running"
+    assert all(st is not None for st in states)
+    path = np.array([[st.x, st.y] for st in states])
+    assert np.linalg.norm(np.diff(path, axis=0), axis=1).sum() > 600.0
+
+
+def test_ego_starts_behind_target_with_the_gap(tmp_path):
+    traffic, s = make_traffic(tmp_path)
+    with traffic:
+        target = traffic.target_state()
+        ego = traffic.ego_start
+        centre_gap = math.hypot(target.x - ego.x, target.y - ego.y)
+        assert centre_gap == pytest.approx(s.ego.initial_gap_m + (s.ego.length_m + s.target.length_m) / 2, abs=0.5)
+        # mirrored into SUMO at its front bumper
+        traffic.mirror_ego(EgoState(ego.x, ego.y, ego.yaw, 0.0))
+        traffic.step()
+        fx, fy = traffic._ts.vehicle.getPosition(EGO_ID)
+        half = s.ego.length_m / 2
+        assert fx == pytest.approx(ego.x + half * math.cos(ego.yaw), abs=0.05)
+        assert fy == pytest.approx(ego.y + half * math.sin(ego.yaw), abs=0.05)
+
+
+def test_same_seed_same_target_path_and_other_seed_differs(tmp_path):
+    paths = []
+    for seed in (1, 1, 2):
+        traffic, _ = make_traffic(tmp_path, seed=seed, traffic={"vehicles_per_hour": 600})
+        with traffic:
+            paths.append(np.array([[st.x, st.y, st.v] for st in drive(traffic, 300)]))
+    assert np.array_equal(paths[0], paths[1])
+    assert not np.array_equal(paths[0], paths[2])
+
+
+def test_scripted_brake_stops_holds_and_resumes(tmp_path):
+    traffic, s = make_traffic(tmp_path, target={"brakes": [{"at_s": 20.0, "decel_mps2": 8.0, "hold_s": 3.0}]})
+    with traffic:
+        v = np.array([st.v for st in drive(traffic, 400)])
+    t = (np.arange(len(v)) + 1) * s.step_s
+    v_before = v[np.searchsorted(t, 20.0) - 1]
+    assert v_before > 3.0
+    stop_at = t[np.argmax((t > 20.0) & (v == 0.0))]
+    assert stop_at - 20.0 == pytest.approx(v_before / 8.0, abs=0.3)
+    held = (t > stop_at) & (t < stop_at + 2.9)
+    assert np.all(v[held] == 0.0)
+    assert v[-1] > 3.0  # resumed under SUMO's own driving
+
+
+def test_background_traffic_appears(tmp_path):
+    traffic, _ = make_traffic(tmp_path, traffic={"vehicles_per_hour": 900})
+    with traffic:
+        drive(traffic, 100)
+        others = traffic.others()
+    assert len(others) >= 3
+    assert all(o.role == "traffic" and o.id not in (TARGET_ID, EGO_ID) for o in others)
+
+
+def test_given_route_and_bad_routes(tmp_path, two_islands_net):
+    with pytest.raises(RouteError, match=r"target.route\[1\]: edge 'nope' is not in network"):
+        with make_traffic(tmp_path, target={"route": ["oE_rE", "nope"]})[0]:
+            pass
+    s = scenario_from_dict({"name": "t", "network": str(two_islands_net), "target": {"route": ["A", "B"]}})
+    with pytest.raises(RouteError, match=r"target.route\[1\]: edge 'B' cannot be reached from 'A'"):
+        with Traffic(s, two_islands_net, tmp_path / "l.log"):
+            pass
+    # a given route ends: the target arrives and leaves, recorded as a status, not a crash
+    s = scenario_from_dict({"name": "t", "network": str(two_islands_net), "target": {"route": ["A"]}})
+    with Traffic(s, two_islands_net, tmp_path / "l.log") as traffic:
+        drive(traffic, 600)
+        assert traffic.status.state == "target_arrived"
+        assert traffic.target_state() is None
+
+
+def test_one_simulation_per_process(tmp_path):
+    a, _ = make_traffic(tmp_path)
+    with a:
+        b, _ = make_traffic(tmp_path)
+        with pytest.raises(SumoError, match="already running"):
+            b.start()
+    a.close()  # idempotent
+    with make_traffic(tmp_path)[0]:  # and a new one can start afterwards
+        pass
+
+
+def test_vanished_target_is_a_status(tmp_path):
+    traffic, _ = make_traffic(tmp_path)
+    with traffic:
+        drive(traffic, 10)
+        traffic._ts.vehicle.remove(TARGET_ID)
+        traffic.step()
+        assert traffic.status.state in ("target_vanished", "target_arrived")
+        assert traffic.target_state() is None
