@@ -1,7 +1,7 @@
 """Per-frame infraction detection for one vehicle (the ego, or the target for relative counts).
 
 `InfractionMonitor(roadmap).update(frame, subject, others, tls_states)` returns what happened this
-frame and accumulates `.counts` and `.events`. Semantics (all rising-edge, so a state that lasts
+frame and accumulates `.counts` and `.events`; `others` may include the subject (skipped by id). Semantics (all rising-edge, so a state that lasts
 many frames is counted once):
 
 - collisions_vehicle: the subject's footprint overlaps another vehicle's (separating-axis test).
@@ -14,15 +14,20 @@ many frames is counted once):
   goes that deep increments both).
 - lane_invasions: the footprint starts touching a marking line (divider, road edge or centre
   line). Markings that continue each other across a small node gap (`RoadMap.marking_continuity`)
-  form one chain, and the rising edge is per chain, so riding along a line counts once. Contacts
-  with the first `divider_exit_grace_m` of a lane divider that starts at a real junction exit are
-  ignored: cars coming out of a turn onto a multi-lane edge clip the divider tip, which is noise.
+  form one chain, and the rising edge is per chain, so riding along a line counts once. Ignored,
+  to keep the metric free of geometric noise:
+  * contacts with only the first `divider_exit_grace_m` of a lane divider that starts at a junction
+    exit (cars coming out of a turn onto a multi-lane edge clip the divider tip);
+  * markings crossed at more than `marking_max_angle_deg` to the subject's heading (broadside is
+    not a lane change; a car leaving the road that way is counted as offroad);
+  * markings of a road the subject's road passes over or under without a junction (SUMO networks
+    are flat, so bridges overlap in x/y; `RoadMap.grade_separated` and `RoadMap.road_at`).
 - red_lights: the footprint centre crosses the stop line of a signalised incoming lane, moving
-  forward along it, while that lane's links are red ('r'/'R'). The links considered are the one
-  whose internal (via) lane the subject is on (its `lane_id`, else the internal lanes containing
-  its centre); if several are still possible and they disagree, the decision waits until the
-  subject's position singles them out (states as of the crossing frame), and is dropped if it never
-  does. A lane whose signal state is unknown is never red. Counted per crossing.
+  along it (within 60 degrees), into one of that lane's junction paths, while the link taken is
+  red ('r'/'R'). The link is the one whose internal lanes the subject is on (its `lane_id`, else
+  the internal lanes containing its centre); if several are still possible and disagree, the
+  decision waits (with the states of the crossing frame) until the position singles one out, and
+  is dropped if it never does. A signal whose state is unknown is never red. Counted per crossing.
 
 A subject starting the run off-road or overlapping someone counts on the first frame.
 """
@@ -34,7 +39,7 @@ from dataclasses import dataclass
 from typing import Mapping, Optional, Sequence
 
 from .errors import FieldError
-from .roadmap import RoadMap, box_polygon
+from .roadmap import RoadMap, box_polygon, tangent_cos
 from .world import VehicleState
 
 RED_STATES = frozenset("rR")
@@ -122,6 +127,7 @@ class _PendingRedLight:
     lane_id: str
     red_by_link: dict  # candidate link (its via lane id, else to-lane id) -> was red at the crossing
     lanes_of_link: dict  # same keys -> internal lanes the link drives through
+    has_internal_lanes: bool = True
 
 
 class InfractionMonitor:
@@ -199,6 +205,7 @@ class InfractionMonitor:
 
         rm = self.roadmap
         centre = None
+        subject_road: Optional[set[str]] = None
         chain_of = self._continuity.chain_of
         touching: list[str] = []
         chains: dict[int, str] = {}
@@ -210,10 +217,16 @@ class InfractionMonitor:
                 trimmed = self._graced_line(i)
                 if trimmed is None or not trimmed.intersects(footprint):
                     continue
-            if self._cos_max_angle > -1.0:
+            if self.settings.marking_max_angle_deg < 90.0:
                 centre = centre or shapely.Point(subject.x, subject.y)
-                if abs(_cos_to_line(rm.marking_line(i), centre, subject.yaw)) < self._cos_max_angle:
-                    continue  # crossing it broadside: a road on another level (bridge), not an invasion
+                if abs(tangent_cos(rm.marking_line(i), centre, subject.yaw)) < self._cos_max_angle:
+                    continue  # crossing it broadside is not a lane change
+            foreign = rm.grade_separated.get(m.id)
+            if foreign:
+                if subject_road is None:
+                    subject_road = rm.road_at(subject.x, subject.y, subject.yaw)
+                if subject_road and subject_road <= foreign:
+                    continue  # the subject drives a road passing over/under this marking's road
             touching.append(m.id)
             chains.setdefault(chain_of[m.id], m.id)
         new = tuple(mid for chain, mid in sorted(chains.items()) if chain not in self._prev_chains)
@@ -259,7 +272,8 @@ class InfractionMonitor:
                 lanes_of_link[key] = frozenset(link.via_chain or (key,))
             if not red_by_link:
                 continue
-            pending = _PendingRedLight(lane_id, red_by_link, lanes_of_link)
+            pending = _PendingRedLight(lane_id, red_by_link, lanes_of_link,
+                                       has_internal_lanes=any(l.via_lane_id for l in rm.tls_links[lane_id]))
             verdict = self._resolve(pending, subject, at_crossing=True)
             if verdict is None:
                 self._pending = pending
@@ -274,9 +288,12 @@ class InfractionMonitor:
             here = self.roadmap.lanes_containing(subject.x, subject.y)
             keys = {k for k in cands if pending.lanes_of_link[k] & here}
         if not keys:
-            if not at_crossing:
-                return False  # left every candidate while still ambiguous: benefit of the doubt
-            keys = set(cands)  # position says nothing yet: all links of the lane
+            if at_crossing and not pending.has_internal_lanes:
+                keys = set(cands)  # network without internal lanes: all links of the lane
+            else:
+                # not on any of the lane's junction paths: it did not enter the junction from this
+                # lane (e.g. a bridge over it), or it left every candidate while still ambiguous
+                return False
         reds = {cands[k] for k in keys}
         if len(reds) == 1:
             return reds.pop()
@@ -293,18 +310,6 @@ class InfractionMonitor:
         self.events += [InfractionEvent(f, "red_light", lane) for lane in ev.red_lights]
         for mid in ev.lane_invasions:
             self.events.append(InfractionEvent(f, "lane_invasion", f"{self.roadmap.marking(mid).role} {mid}"))
-
-
-def _cos_to_line(line, point, yaw: float) -> float:
-    """cos of the angle between heading `yaw` and the line's tangent at the point nearest `point`."""
-    s = line.project(point)
-    a = line.interpolate(max(0.0, s - 0.5))
-    b = line.interpolate(min(line.length, s + 0.5))
-    dx, dy = b.x - a.x, b.y - a.y
-    norm = math.hypot(dx, dy)
-    if norm < 1e-9:
-        return 1.0
-    return (dx * math.cos(yaw) + dy * math.sin(yaw)) / norm
 
 
 def _is_red(tls_states: Mapping[str, str], tls_id: str, link_index: int) -> bool:

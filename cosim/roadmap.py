@@ -12,6 +12,9 @@ Markings (non-internal lanes only, so nothing is painted inside junctions):
   (same end nodes reversed, left borders within `_CENTRE_PAIR_MAX_GAP_M`); one per pair.
 Lanes that forbid passenger cars (sidewalks, cycle paths) get no markings and are not drivable.
 Right-hand traffic is assumed (SUMO's default; lefthand networks would mirror the edge lines).
+
+Networks are flat (z = 0 in OSM imports), so bridges appear as roads overlapping without a
+junction; `grade_separated` lists, per marking, the edges that pass over/under it.
 """
 
 from __future__ import annotations
@@ -45,7 +48,7 @@ class LaneGeom:
     index: int
     centerline: np.ndarray  # (N, 2), in driving direction
     width_m: float
-    polygon: object  # shapely Polygon of the lane surface
+    polygon: object  # shapely Polygon of the lane surface (always a single Polygon)
     is_internal: bool
     allows_passenger: bool
     speed_mps: float
@@ -56,7 +59,7 @@ class LaneGeom:
 @dataclass(frozen=True, eq=False)
 class JunctionGeom:
     id: str
-    polygon: object  # shapely Polygon
+    polygon: object  # shapely Polygon, or MultiPolygon where SUMO's shape is self-intersecting
     kind: str  # SUMO junction type, e.g. "priority", "traffic_light"
 
 
@@ -141,7 +144,7 @@ class RoadMap:
     def __init__(self, lanes: Sequence[LaneGeom], junctions: Sequence[JunctionGeom],
                  markings: Sequence[Marking], tls_links: dict[str, list[TlsLink]],
                  stop_lines: dict[str, tuple[tuple[float, float], tuple[float, float]]],
-                 source: str = ""):
+                 source: str = "", edge_nodes: Optional[dict[str, tuple[str, str]]] = None):
         import shapely
         from shapely import STRtree
 
@@ -173,6 +176,8 @@ class RoadMap:
         self._stop_line_lanes = list(self.stop_lines)
         self._stop_line_tree = STRtree([shapely.LineString(self.stop_lines[k]) for k in self._stop_line_lanes])
         self._buffered_drivable: dict[float, object] = {}
+        self.edge_nodes: dict[str, tuple[str, str]] = dict(edge_nodes or {})
+        self.grade_separated = self._grade_separated_edges()
         self._continuity: dict[tuple[float, float], MarkingContinuity] = {}
 
     # ------------------------------------------------------------------ construction
@@ -198,7 +203,60 @@ class RoadMap:
         junctions = _build_junctions(net, lane_by_id)
         markings = _build_markings(net, lane_by_id)
         tls_links, stop_lines = _build_signals(net, lane_by_id)
-        return cls(lanes, junctions, markings, tls_links, stop_lines, source=path)
+        edge_nodes = {e.getID(): (e.getFromNode().getID(), e.getToNode().getID())
+                      for e in net.getEdges(withInternal=False) if e.getFunction() == ""}
+        return cls(lanes, junctions, markings, tls_links, stop_lines, source=path, edge_nodes=edge_nodes)
+
+    def _grade_separated_edges(self) -> dict[str, frozenset[str]]:
+        """marking id -> edges whose lanes its line crosses without sharing a node with its edge.
+
+        Networks are flat (z = 0), so a bridge shows up as two roads overlapping with no junction.
+        """
+        out: dict[str, frozenset[str]] = {}
+        if not self.edge_nodes:
+            return out
+        for m, line in zip(self.markings, self._marking_lines):
+            own = set(self.edge_nodes.get(m.edge_id, ()))
+            if not own:
+                continue
+            crossed = set()
+            for i in self._lane_tree.query(line, predicate="intersects"):
+                lane = self.lanes[i]
+                if lane.is_internal or not lane.allows_passenger or lane.edge_id == m.edge_id:
+                    continue
+                nodes = self.edge_nodes.get(lane.edge_id)
+                if nodes and not own.intersection(nodes):
+                    crossed.add(lane.edge_id)
+            if crossed:
+                out[m.id] = frozenset(crossed)
+        return out
+
+    def aligned_lanes_at(self, x: float, y: float, yaw: float, max_angle_deg: float = 45.0) -> list[tuple[str, float]]:
+        """(lane id, angle in degrees) of passenger lanes containing the point whose direction there
+        is within `max_angle_deg` of yaw or of yaw + pi; best aligned first."""
+        import shapely
+
+        pt = shapely.Point(x, y)
+        out = []
+        for i in self._lane_tree.query(pt, predicate="intersects"):
+            lane = self.lanes[i]
+            if len(lane.centerline) < 2 or not lane.allows_passenger:
+                continue
+            cos = min(1.0, abs(tangent_cos(shapely.LineString(lane.centerline), pt, yaw)))
+            angle = math.degrees(math.acos(cos))
+            if angle <= max_angle_deg:
+                out.append((lane.id, angle))
+        out.sort(key=lambda item: item[1])
+        return out
+
+    def road_at(self, x: float, y: float, yaw: float, slack_deg: float = 10.0) -> set[str]:
+        """Edges the vehicle is driving along: those of the best-aligned lanes under it (within
+        `slack_deg` of the best); empty when no lane under it is within 45 degrees."""
+        aligned = self.aligned_lanes_at(x, y, yaw)
+        if not aligned:
+            return set()
+        best = aligned[0][1]
+        return {self._lane_by_id[lane_id].edge_id for lane_id, angle in aligned if angle <= best + slack_deg}
 
     # ------------------------------------------------------------------ lookups
     def lane(self, lane_id: str) -> LaneGeom:
@@ -267,8 +325,12 @@ class RoadMap:
         idx = self._lane_tree.query(shapely.Point(x, y), predicate="intersects")
         return {self.lanes[i].id for i in idx}
 
-    def stop_lines_crossed(self, x0: float, y0: float, x1: float, y1: float) -> list[str]:
-        """Signalised incoming lanes whose stop line the step (x0,y0)->(x1,y1) crosses forwards."""
+    def stop_lines_crossed(self, x0: float, y0: float, x1: float, y1: float,
+                           max_angle_deg: float = 60.0) -> list[str]:
+        """Signalised incoming lanes whose stop line the step (x0,y0)->(x1,y1) crosses forwards.
+
+        Forwards: the step points within `max_angle_deg` of the lane's final direction.
+        """
         import shapely
 
         if not self._stop_line_lanes or (x0 == x1 and y0 == y1):
@@ -279,7 +341,9 @@ class RoadMap:
             lane_id = self._stop_line_lanes[i]
             cl = self._lane_by_id[lane_id].centerline
             direction = cl[-1] - cl[-2]
-            if direction[0] * (x1 - x0) + direction[1] * (y1 - y0) > 0.0:
+            cos = (direction[0] * (x1 - x0) + direction[1] * (y1 - y0)) / (
+                math.hypot(direction[0], direction[1]) * math.hypot(x1 - x0, y1 - y0))
+            if cos >= math.cos(math.radians(max_angle_deg)):
                 out.append(lane_id)
         return out
 
@@ -304,6 +368,18 @@ def _cached_from_net(path: str, mtime_ns: int, size: int) -> RoadMap:
     return RoadMap._build(path)
 
 
+def tangent_cos(line, point, yaw: float) -> float:
+    """cos of the angle between heading `yaw` and the line's direction at the point nearest `point`."""
+    s = line.project(point)
+    a = line.interpolate(max(0.0, s - 0.5))
+    b = line.interpolate(min(line.length, s + 0.5))
+    dx, dy = b.x - a.x, b.y - a.y
+    norm = math.hypot(dx, dy)
+    if norm < 1e-9:
+        return 1.0
+    return (dx * math.cos(yaw) + dy * math.sin(yaw)) / norm
+
+
 def box_polygon(box: OrientedBox):
     import shapely
 
@@ -316,8 +392,12 @@ def _lane_polygon(centerline: np.ndarray, width_m: float):
 
     if len(centerline) < 2:
         return shapely.Point(centerline[0]).buffer(width_m / 2.0)
-    poly = shapely.LineString(centerline).buffer(width_m / 2.0, cap_style="flat", join_style="round")
-    return shapely.make_valid(poly) if not poly.is_valid else poly
+    line = shapely.LineString(centerline)
+    poly = line.buffer(width_m / 2.0, cap_style="flat", join_style="round")
+    if poly.geom_type != "Polygon" or not poly.is_valid:
+        # flat caps on very short, curved internal lanes can split into slivers: round caps cannot
+        poly = line.buffer(width_m / 2.0)
+    return poly
 
 
 def _build_lanes(net) -> list[LaneGeom]:

@@ -147,6 +147,27 @@ class _Framebuffer:
         self.fbo, self.color_rb, self.depth_rb = fbo, color_rb, depth_rb
 
 
+_VERTEX_SHADER = """#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec4 color_0;
+uniform mat4 M;
+uniform mat4 VP;
+flat out vec4 color;
+void main() {
+    gl_Position = VP * (M * vec4(position, 1.0));
+    color = color_0;
+}
+"""
+
+_FRAGMENT_SHADER = """#version 330 core
+flat in vec4 color;
+out vec4 frag_color;
+void main() {
+    frag_color = color;
+}
+"""
+
+
 def _fast_renderer_class():
     """A pyrender Renderer without 4x MSAA, one framebuffer per size, and a cheaper readback.
 
@@ -227,11 +248,24 @@ def _fast_renderer_class():
             self._meshes = meshes
             self._cosim_mesh_count = len(nodes)
 
-        def _forward_pass(self, scene, flags, seg_node_map=None):
-            # pyrender's pass sets ~15 uniforms and GL states per primitive; with flat, untextured,
-            # opaque vertex-coloured meshes only M changes, so bind the program once.
-            from pyrender.constants import ProgramFlags
+        def _cosim_program(self):
+            program = self.__dict__.get("_cosim_program_id")
+            if program is None:
+                from OpenGL.GL import shaders
 
+                program = shaders.compileProgram(
+                    shaders.compileShader(_VERTEX_SHADER, GL.GL_VERTEX_SHADER),
+                    shaders.compileShader(_FRAGMENT_SHADER, GL.GL_FRAGMENT_SHADER),
+                    validate=False)  # validation needs a bound VAO in a core profile
+                self._cosim_program_id = program
+                self._cosim_m_loc = GL.glGetUniformLocation(program, "M")
+                self._cosim_vp_loc = GL.glGetUniformLocation(program, "VP")
+            return program
+
+        def _forward_pass(self, scene, flags, seg_node_map=None):
+            # One tiny unlit program for every primitive (positions at location 0, RGBA at 1):
+            # pyrender's flat shader inverts a 4x4 matrix per vertex and its pass sets ~15
+            # uniforms and states per primitive, which dominates on a CPU rasteriser.
             self._configure_forward_pass_viewport(flags)
             GL.glClearColor(*scene.bg_color)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
@@ -241,33 +275,27 @@ def _fast_renderer_class():
             GL.glCullFace(GL.GL_BACK)
             GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
             V, P = self._get_camera_matrices(scene)
-            program = None
-            m_loc = -1
+            program = self._cosim_program()
+            GL.glUseProgram(program)
+            GL.glUniformMatrix4fv(self._cosim_vp_loc, 1, GL.GL_TRUE, np.ascontiguousarray(P @ V, np.float32))
             for node in self._sorted_mesh_nodes(scene):
                 mesh = node.mesh
                 if not mesh.is_visible:
                     continue
-                pose = scene.get_pose(node)
+                GL.glUniformMatrix4fv(self._cosim_m_loc, 1, GL.GL_TRUE,
+                                      np.ascontiguousarray(scene.get_pose(node), np.float32))
                 for primitive in mesh.primitives:
-                    prog = self._get_primitive_program(primitive, flags, ProgramFlags.USE_MATERIAL)
-                    if prog is not program:
-                        prog._bind()
-                        prog.set_uniform("V", V)
-                        prog.set_uniform("P", P)
-                        prog.set_uniform("material.base_color_factor",
-                                         np.asarray(primitive.material.baseColorFactor, np.float32))
-                        m_loc = GL.glGetUniformLocation(prog._program_id, "M")
-                        program = prog
-                    GL.glUniformMatrix4fv(m_loc, 1, GL.GL_TRUE, np.ascontiguousarray(pose, np.float32))
-                    primitive._bind()
+                    if primitive.normals is not None or primitive.color_0 is None or primitive.texcoord_0 is not None:
+                        raise RenderError("cosim's renderer draws only untextured, vertex-coloured meshes "
+                                          "without normals (see render.vehicles.to_pyrender_mesh)")
+                    GL.glBindVertexArray(primitive._vaid)
                     if primitive.indices is not None:
-                        GL.glDrawElementsInstanced(primitive.mode, primitive.indices.size, GL.GL_UNSIGNED_INT,
-                                                   ctypes.c_void_p(0), 1)
+                        GL.glDrawElements(primitive.mode, primitive.indices.size, GL.GL_UNSIGNED_INT,
+                                          ctypes.c_void_p(0))
                     else:
-                        GL.glDrawArraysInstanced(primitive.mode, 0, len(primitive.positions), 1)
+                        GL.glDrawArrays(primitive.mode, 0, len(primitive.positions))
             GL.glBindVertexArray(0)
-            if program is not None:
-                program._unbind()
+            GL.glUseProgram(0)
             GL.glFlush()
             return self._read_main_framebuffer(scene, flags)
 

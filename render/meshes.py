@@ -16,6 +16,7 @@ import numpy as np
 SUN_DIRECTION = np.array([-0.35, -0.45, 0.82]) / np.linalg.norm([-0.35, -0.45, 0.82])
 AMBIENT = 0.58
 DIFFUSE = 0.42
+BRAKE_LIGHT = (255, 40, 30)
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,6 +43,23 @@ class MeshData:
     def transformed(self, matrix: np.ndarray) -> "MeshData":
         p = self.positions @ matrix[:3, :3].T + matrix[:3, 3]
         return MeshData(p.astype(np.float32), self.colors)
+
+    def indexed(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(positions (V, 3), colors (V, 4), indices (3T,) uint32) with identical vertices shared.
+
+        A CPU rasteriser shades each distinct index once, so sharing cuts vertex work 1.5-3x.
+        """
+        if len(self.positions) == 0:
+            return self.positions, self.colors, np.zeros(0, np.uint32)
+        rows = np.concatenate([np.ascontiguousarray(self.positions, np.float32).view(np.uint8),
+                               np.ascontiguousarray(self.colors, np.uint8)], axis=1)
+        keys = np.ascontiguousarray(rows).view(np.dtype((np.void, rows.shape[1]))).ravel()
+        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        order = np.argsort(first)  # keep vertices in first-use order (cache friendly, deterministic)
+        rank = np.empty_like(order)
+        rank[order] = np.arange(len(order))
+        keep = first[order]
+        return self.positions[keep], self.colors[keep], rank[inverse.ravel()].astype(np.uint32)
 
     def select(self, triangle_mask: np.ndarray) -> "MeshData":
         keep = np.repeat(np.asarray(triangle_mask, bool), 3)
@@ -249,22 +267,55 @@ class CarMeshes:
     brake_lights: MeshData  # bright rear lights, just behind the dim ones; shown when braking
 
 
+def prism_xz(profile_xz: np.ndarray, half_width_m: float, side_albedo, top_albedo=None,
+             centre_y: float = 0.0) -> MeshData:
+    """A convex side profile (K, 2) in (x, z), counter-clockwise, extruded across y.
+
+    Faces whose outward normal points mostly up get `top_albedo` (e.g. a roof), the rest `side_albedo`.
+    """
+    prof = np.asarray(profile_xz, float)
+    k = len(prof)
+    y0, y1 = centre_y - half_width_m, centre_y + half_width_m
+
+    def at(i, y):
+        return [prof[i % k, 0], y, prof[i % k, 1]]
+
+    tris = []
+    for i in range(1, k - 1):
+        tris.append([at(0, y0), at(i, y0), at(i + 1, y0)])  # -y side: CCW seen from -y
+        tris.append([at(0, y1), at(i + 1, y1), at(i, y1)])  # +y side: mirrored
+    for i in range(k):
+        a_lo, b_lo, a_hi, b_hi = at(i, y0), at(i + 1, y0), at(i, y1), at(i + 1, y1)
+        tris.append([a_lo, b_hi, b_lo])
+        tris.append([a_lo, a_hi, b_hi])
+    tris = np.array(tris)
+    normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    albedo = np.tile(np.asarray(side_albedo, float), (len(tris), 1))
+    if top_albedo is not None:
+        albedo[normals[:, 2] > 0.9] = top_albedo
+    return _soup(tris, albedo)
+
+
 def car_meshes(length_m: float, width_m: float, height_m: float, color: tuple[int, int, int]) -> CarMeshes:
-    """A low-poly car in its own frame: x forward, y left, z up, origin at the footprint centre on the road."""
+    """A low-poly hatchback in its own frame: x forward, y left, z up, origin at the footprint centre.
+
+    It fills its length x width x height box closely (sloped glass cabin nearly as long as the car),
+    so the box's projection is a tight outline of the car's pixels.
+    """
     L, W, H = float(length_m), float(width_m), float(height_m)
     wheel_r = min(0.34, 0.22 * H + 0.02)
-    body_bottom = 0.45 * wheel_r
-    body_top = max(body_bottom + 0.3, 0.52 * H)
+    body_bottom = 0.08  # a low skirt: the box outline stays a tight fit from behind
+    body_top = max(body_bottom + 0.3, 0.55 * H)
     body = np.asarray(color, float)
-    glass = np.array([40.0, 50.0, 62.0])
+    glass = np.array([38.0, 46.0, 58.0])
     dark = np.array([22.0, 22.0, 22.0])
+    cabin = np.array([[-0.49 * L, body_top], [0.46 * L, body_top], [0.2 * L, H], [-0.45 * L, H]])
     parts = [
         boxes([[0.0, 0.0]], body_bottom, [[L, W, body_top - body_bottom]], 0.0, body),
-        # cabin set back and narrower: its glass-dark colour makes the car's heading readable
-        boxes([[-0.08 * L, 0.0]], body_top, [[0.52 * L, 0.86 * W, H - body_top]], 0.0, glass),
-        boxes([[-0.08 * L, 0.0]], H - 0.04, [[0.46 * L, 0.8 * W, 0.04]], 0.0, body),  # roof
+        prism_xz(cabin, 0.48 * W, glass, top_albedo=body),
     ]
-    wx, wy = 0.34 * L, 0.5 * W - 0.12
+    wx, wy = 0.34 * L, 0.5 * W - 0.13
     wheel_pos = np.array([[wx, wy], [wx, -wy], [-wx, wy], [-wx, -wy]])
     parts.append(boxes(wheel_pos, 0.0, np.tile([2 * wheel_r, 0.26, 2 * wheel_r], (4, 1)), 0.0, dark))
     light_h = 0.16
@@ -276,9 +327,10 @@ def car_meshes(length_m: float, width_m: float, height_m: float, color: tuple[in
     head_pos = np.array([[L / 2 + 0.005, 0.33 * W], [L / 2 + 0.005, -0.33 * W]])
     parts.append(_soup(boxes(head_pos, light_z, light_size, 0.0, [0, 0, 0]).positions.reshape(-1, 3, 3),
                        [235.0, 235.0, 210.0], lit=False))
+    # brake lights: slightly larger and 2 cm behind the dim ones, so they cover them when shown
     bright_pos = light_pos - np.array([0.02, 0.0])
     bright = _soup(boxes(bright_pos, light_z - 0.02, light_size * [1, 1.1, 1.25], 0.0, [0, 0, 0])
-                   .positions.reshape(-1, 3, 3), [255.0, 40.0, 30.0], lit=False)
+                   .positions.reshape(-1, 3, 3), BRAKE_LIGHT, lit=False)
     return CarMeshes(MeshData.merge(parts), bright)
 
 

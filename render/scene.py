@@ -31,10 +31,10 @@ from cosim.errors import NetworkError
 
 from .meshes import MeshData, bipyramids, boxes, flat_polygon, offset_sides, polyline_pieces, ring_walls, strip
 
-SCENE_VERSION = 3
+SCENE_VERSION = 4
 TILE_SIZE_M = 100.0
 GROUND_MARGIN_M = 300.0
-GROUND_CELL_M = 10.0
+GROUND_CELL_M = 20.0
 
 SKY = (172, 203, 236)
 GRASS = (96, 136, 70)

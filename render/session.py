@@ -80,6 +80,9 @@ class RenderSession:
         else:
             self._tile_corners = np.zeros((0, 8, 3))
             self._tile_centres = np.zeros((0, 3))
+        for node in self._tile_nodes:
+            node.mesh.is_visible = False
+        self._shown_tiles: set[int] = set()
         self._vehicles = VehiclePool(pr, self._scene)
         self._ego_slot = None
         self._placed: list = []
@@ -216,10 +219,13 @@ class RenderSession:
             for i in order:
                 draw.append(self._tile_nodes[i])
             triangles += int(self._tile_triangles[order].sum())
-            for i, node in enumerate(self._tile_nodes):
-                node.mesh.is_visible = False
-            for i in order:
+            # the draw list decides what is drawn; is_visible mirrors it for anyone inspecting the scene
+            shown = set(order.tolist())
+            for i in self._shown_tiles - shown:
+                self._tile_nodes[i].mesh.is_visible = False
+            for i in shown - self._shown_tiles:
                 self._tile_nodes[i].mesh.is_visible = True
+            self._shown_tiles = shown
         draw.append(self._far_ground)
         triangles += 2
 

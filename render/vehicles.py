@@ -36,8 +36,9 @@ def vehicle_pose(vehicle: VehicleState) -> np.ndarray:
 
 def to_pyrender_mesh(pyrender, mesh: MeshData):
     """One flat-coloured primitive (vertex colours carry the baked lighting)."""
+    positions, colors, indices = mesh.indexed()
     primitive = pyrender.Primitive(
-        positions=mesh.positions, color_0=mesh.colors, mode=pyrender.GLTF.TRIANGLES,
+        positions=positions, color_0=colors, indices=indices, mode=pyrender.GLTF.TRIANGLES,
         material=pyrender.MetallicRoughnessMaterial(baseColorFactor=[1.0, 1.0, 1.0, 1.0], doubleSided=False),
     )
     return pyrender.Mesh([primitive])

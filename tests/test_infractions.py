@@ -256,3 +256,26 @@ def test_update_is_cheap_on_a10kw():
     print(f"InfractionMonitor.update on A10KW: median {median_ms:.3f} ms, max {1e3 * max(times):.3f} ms")
     assert mon.counts.offroad == 0  # driving the centreline of a passenger lane stays on the road
     assert median_ms < 5.0  # target is < 1 ms; loose bound for a loaded 2-core machine
+
+
+def test_markings_of_a_road_on_another_level_are_not_invasions(tmp_path):
+    # AB (x axis) and CD (rising at ~40 deg) overlap at x=100 without a junction: a bridge
+    rm = RoadMap.from_net(build_net(
+        tmp_path, "bridge",
+        '<node id="A" x="0" y="0"/><node id="B" x="200" y="0"/>'
+        '<node id="C" x="40" y="-50"/><node id="D" x="160" y="50"/>',
+        '<edge id="AB" from="A" to="B" numLanes="2"/><edge id="BA" from="B" to="A" numLanes="2"/>'
+        '<edge id="CD" from="C" to="D" numLanes="1"/>'))
+    assert "CD" in rm.grade_separated["div:AB_0|AB_1"]
+    cd = rm.lane("CD_0").centerline
+    yaw = float(np.arctan2(*(cd[-1] - cd[0])[::-1]))
+    over = InfractionMonitor(rm)
+    for k, t in enumerate(np.linspace(0.2, 0.8, 60)):
+        p = cd[0] + t * (cd[-1] - cd[0])
+        ev = over.update(k, car(p[0], p[1], yaw))
+    assert over.counts.lane_invasions == 0 and over.counts.offroad == 0
+    # a lane change on the road below, right under the bridge, still counts
+    below = InfractionMonitor(rm)
+    for k, y in enumerate(np.linspace(-4.8, -1.6, 33)):
+        below.update(k, car(95.0 + 0.5 * k, y))
+    assert below.counts.lane_invasions == 1

@@ -69,12 +69,21 @@ def _init(ray, address: Optional[str], workers: int) -> None:
     # (a no-op where cosim is installed; on a remote cluster it must be installed on every node).
     package_root = str(Path(__file__).resolve().parents[2])
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, os.environ.get("PYTHONPATH", "")) if p)
-    runtime_env = {"env_vars": env}
     if address:
-        ray.init(address=address, runtime_env=runtime_env, log_to_driver=False, configure_logging=False)
-    else:
-        ray.init(num_cpus=workers, include_dashboard=False, runtime_env=runtime_env, log_to_driver=False,
-                 configure_logging=False)
+        ray.init(address=address, runtime_env={"env_vars": env}, log_to_driver=False, configure_logging=False)
+        return
+    # A local Ray's raylet inherits this process's environment and passes it to its workers; that is
+    # seconds faster than a runtime_env, which needs Ray's runtime-env agent for every new worker.
+    saved = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)
+    try:
+        ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False, configure_logging=False)
+    finally:
+        for key, value in saved.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
 
 
 def _get(ray, ref, task: EpisodeTask, t0: float) -> dict:

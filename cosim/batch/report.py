@@ -193,7 +193,7 @@ def _figure_speed_ranges(suite: Suite, records: Mapping[str, dict], path: Path) 
             dv = np.array([bins.get(k, [0, 0, 0])[1] for k in edges]) / n
             da = np.array([bins.get(k, [0, 0, 0])[2] for k in edges]) / n
         for ax, values in zip(axes, (dv, da)):
-            ax.bar(x + (i - (len(pooled) - 1) / 2) * width, np.nan_to_num(values), width, label=str(controller))
+            ax.bar(x + (i - (len(pooled) - 1) / 2) * width, values, width, label=str(controller))  # NaN: empty bin
     for ax, ylabel in zip(axes, ("mean |Δv| (m/s)", "mean |Δa| (m/s²)")):
         ax.set_xticks(x, labels, rotation=30)
         ax.set_xlabel("target speed range (m/s)")

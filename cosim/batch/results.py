@@ -15,6 +15,8 @@ FAILED_STATUSES = ("error", "crashed", "timeout")
 # Scenario keys every table has, beside the suite's own varying keys.
 SCENARIO_COLUMNS = ("name", "network", "seed", "controller", "perturbation_level", "vehicles_per_hour",
                     "duration_s")
+# Dotted keys that a scenario column above already shows.
+_ALIASES = {"perturbation.level", "traffic.vehicles_per_hour", "controller.type"}
 RECORD_COLUMNS = ("episode_id", "index", "batch_status", "status", "error", "wall_s", "attempt")
 
 
@@ -104,7 +106,7 @@ def build_table(suite: Suite, records: Mapping[str, dict]):
             row.update({k: record.get(k) for k in RECORD_COLUMNS[2:]})
         row.update(scenario_keys(spec))
         for key in suite.varying_keys:
-            if key in row:
+            if key in row or key in _ALIASES:
                 continue
             value = spec.overrides.get(key)
             row[key] = value if value is None or isinstance(value, (str, int, float, bool)) else \

@@ -239,9 +239,9 @@ def _read_matrix(raw, base_dir: Path, source: str) -> dict[str, list]:
             flat = _flatten({key: value}, f"matrix.{key}[{i}]", source) if isinstance(value, Mapping) else {key: value}
             expanded.append(_resolve_paths(flat, base_dir))
         canon = [_canonical(v) for v in expanded]
-        dupes = sorted({c for c in canon if canon.count(c) > 1})
-        if dupes:
-            raise ScenarioError(f"{source}: matrix.{key}: value {dupes[0]} is listed twice")
+        for i, c in enumerate(canon):
+            if canon.index(c) != i:
+                raise ScenarioError(f"{source}: matrix.{key}: value {_compact(values[i])} is listed twice")
         matrix[key] = expanded
     return matrix
 
@@ -306,9 +306,10 @@ def _resolve_paths(flat: dict[str, Any], base_dir: Path) -> dict[str, Any]:
 def episode_id(overrides: Mapping[str, Any]) -> str:
     """Readable part from the scalar override values, plus a short hash of all of them.
 
-    Stable across runs and machines (the hash is over canonical JSON), so it names the result folder.
+    A pure function of the (key, value) pairs: neither their order nor the machine matters, so the id
+    can name the result folder that resume looks for.
     """
-    flat = dict(overrides)
+    flat = dict(sorted(overrides.items()))
     parts = []
     for key, value in flat.items():
         short = key.rsplit(".", 1)[-1]

@@ -78,13 +78,26 @@ def worker_loop(conn) -> None:
 
 
 def preload() -> None:
-    """Import the heavy modules once per worker, before its first episode's clock starts."""
+    """Import the heavy modules once per worker, before its first episode's clock starts.
+
+    Most of them are imported lazily where first used (cvxpy alone takes seconds), which would
+    otherwise be charged to the first episode's timeout.
+    """
+    import importlib
+
+    for name in ("cosim.runner", "cosim.plots", "cosim.controllers.mpc", "cvxpy", "clarabel", "libsumo",
+                 "shapely", "scipy.optimize", "scipy.spatial", "PIL.Image"):
+        try:
+            importlib.import_module(name)
+        except Exception:
+            pass  # the episode itself will raise and be recorded
     try:
-        from .. import runner  # noqa: F401  (libsumo, cvxpy, the MPC, metrics)
-        from ..controllers import mpc  # noqa: F401
-        import matplotlib.figure  # noqa: F401  (trajectory plots)
+        import matplotlib
+
+        matplotlib.use("Agg")  # this process is ours: no display, as cosim.plots would set anyway
+        import matplotlib.pyplot  # noqa: F401
     except Exception:
-        pass  # the episode itself will raise and be recorded
+        pass
 
 
 def _die_with_parent() -> None:

@@ -1,10 +1,11 @@
 """LTV-MPC toward the point d_safe behind the target (paper Sec. III-A), as a convex QP.
 
-The released code solves the nonconvex single-shooting problem with SLSQP (~36 ms). Here the ego
-dynamics are linearised around the previous plan shifted by one step (rolled out from the current
-state), the problem is built once as a DPP cvxpy problem with Parameters, and each step only the
-parameter values change before a Clarabel re-solve. Optional SQP iterations re-linearise around the
-new solution. See docs/mpc.md for the formulation and the measured timings.
+The released code solves the nonconvex single-shooting problem with SLSQP (~36 ms a solve). Here the
+ego dynamics and the heading-dependent reference point are linearised around the previous plan
+shifted by one step and rolled out from the current state; the QP is built once as a DPP cvxpy
+problem whose data sit in one packed Parameter, and each step only that Parameter changes before a
+Clarabel re-solve. Optional SQP iterations re-linearise around the new plan, with a backtracking
+line search on the nonlinear cost. docs/mpc.md has the formulation and the measured timings.
 """
 
 from __future__ import annotations
@@ -16,41 +17,58 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..ego import Control, EgoState
+from ..errors import SolverError
 from ..geometry import unwrap_near, wrap_angle
 from ..world import Observation, VehicleState
 from .config import MPCConfig
 
 _OK_STATUSES = ("optimal", "optimal_inaccurate")
-# Probe points for the Jacobians' sparsity pattern: entries zero at all of them are left out of the QP.
+# Random linearisation points used to find which Jacobian entries can be nonzero.
 _PATTERN_PROBES = 24
+# Step fractions tried by the SQP line search (iterations after the first).
+_LINE_SEARCH_STEPS = (1.0, 0.5, 0.25)
+# Bearing error (rad) the no-plan fallback turns away in this many seconds.
+_FALLBACK_TURN_S = 1.0
 
 
 @dataclass(frozen=True)
 class MPCResult:
-    control: Control  # the first step of the plan, to apply for one simulation step
+    control: Control  # first step of the plan, to hold for one simulation step
     controls: np.ndarray  # (H, 2) throttle, steer
-    predicted_states: np.ndarray  # (H+1, 4) x, y, yaw, v as the QP predicts them (linearised model)
-    status: str  # cvxpy status of the last QP (or "fallback: <why>")
+    predicted_states: np.ndarray  # (H+1, 4) x, y, yaw, v as the linearised model predicts them
+    status: str  # cvxpy status of the last accepted QP, or "fallback: <why>"
     ok: bool
-    cost: float  # QP objective of the last SQP iteration (nan on fallback)
-    solve_time_s: float  # wall time of the whole solve(), parameter updates and cvxpy overhead included
-    solver_time_s: float  # Clarabel's own time, summed over SQP iterations
-    iterations: int  # Clarabel iterations, summed over SQP iterations
+    cost: float  # QP objective of the accepted plan (nan on fallback)
+    solve_time_s: float  # wall time of the whole solve(): linearisation, parameters, cvxpy, Clarabel
+    solver_time_s: float  # Clarabel's own time, summed over the QPs of this solve
+    iterations: int  # Clarabel iterations, summed over the QPs of this solve
     fallback: bool
+    qp_solves: int = 0  # QPs solved this call (1 + extra SQP iterations)
+
+
+@dataclass(frozen=True)
+class _Reference:
+    """The target's constant-velocity prediction over the horizon and what the cost derives from it."""
+
+    target_xy: np.ndarray  # (H, 2)
+    heading: np.ndarray  # (2,) unit vector of the target's heading
+    yaw: float  # target yaw unwrapped next to the ego's continuous yaw
+    speed: float
+    d_safe: float  # L (1 + w1 v_ref)
 
 
 class MPCController:
-    """act(observation) -> Control with a linearised MPC; solve() exposes the whole plan.
+    """act(observation) -> Control with a linearised MPC; solve() returns the whole plan.
 
-    `model` is a PaperModel or BicycleModel (anything with throttle_bounds, length_m, linearize).
-    The MPC's internal dt (config.dt_s) may differ from the simulation step `step_s`; the first
-    planned control is held for one simulation step and the plan is shifted by step_s next time.
+    `model` is a PaperModel or BicycleModel (throttle_bounds, length_m, linearize(x, u, dt)).
+    The MPC's own dt (config.dt_s) may differ from the simulation step `step_s`: the first planned
+    control is held for one simulation step and next time the plan is advanced by step_s.
     """
 
     def __init__(self, model, config: MPCConfig = MPCConfig(), step_s: float = 0.1):
         if not step_s > 0:
             raise ValueError(f"step_s must be > 0, got {step_s}")
-        import cvxpy as cp  # heavy; only when an MPC is actually built
+        import cvxpy as cp  # heavy: imported only when an MPC is built
 
         self._cp = cp
         self.model = model
@@ -58,8 +76,9 @@ class MPCController:
         self.step_s = float(step_s)
         self.horizon = config.horizon_steps
         self.dt = config.dt_s
-        self.throttle_bounds = tuple(float(b) for b in model.throttle_bounds)
-        self.length_for_gap_m = config.safe_distance_length_m or float(model.length_m)
+        self.throttle_bounds = (float(model.throttle_bounds[0]), float(model.throttle_bounds[1]))
+        self.gap_length_m = config.safe_distance_length_m or float(model.length_m)
+        self.steer_rate_per_s = min(config.max_steer_rate_per_s, _model_steer_rate_limit(model))
         self._a_pattern, self._b_pattern = self._probe_pattern()
         self._build()
         self.failures = 0
@@ -69,37 +88,43 @@ class MPCController:
     # ------------------------------------------------------------------------------------ public
 
     def reset(self) -> None:
-        """Forget the previous plan and applied command (a new episode)."""
+        """Forget the previous plan and command (a new episode). `failures` keeps counting."""
         self._plan: np.ndarray | None = None  # (H, 2) controls of the last accepted plan
-        self._plan_age_s = 0.0  # how long ago that plan was made
-        self._last_applied: np.ndarray | None = None  # (2,) last command returned
+        self._plan_age_s = 0.0  # time since that plan was made, in simulation steps consumed
+        self._last_applied: np.ndarray | None = None  # (2,) the last command returned
+
+    def is_dpp(self) -> bool:
+        return bool(self._problem.is_dcp(dpp=True))
 
     def act(self, obs: Observation) -> Control:
         if obs.target_estimate is None:
-            control = self._safe_control(obs.ego, None)
-            self._remember_fallback(control)
+            lo, _ = self.throttle_bounds
+            throttle = lo * self.config.fallback_brake_fraction if lo < 0 else 0.0
+            control = Control(throttle=float(throttle), steer=0.0)
+            self._plan = None  # what we apply now is not that plan any more
+            self._last_applied = np.array([control.throttle, control.steer])
             return control
         return self.solve(obs.ego, obs.target_estimate).control
 
     def solve(self, ego: EgoState, target: VehicleState) -> MPCResult:
         t_start = time.perf_counter()
-        cfg = self.config
         x0 = np.array([ego.x, ego.y, ego.yaw, max(0.0, ego.v)], dtype=float)
         target_arr = np.array([target.x, target.y, target.yaw, target.v], dtype=float)
         if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(target_arr))):
-            return self._fallback(ego, target, "fallback: non-finite input", t_start, 0.0, 0)
+            return self._fallback(ego, target, "fallback: non-finite input", t_start, 0.0, 0, 0)
+        ref = self._reference(target_arr, float(x0[2]))
+        prev = self._previous_command(ego)
+        cold = self._plan is None
+        n_qp = max(self.config.sqp_iterations, self.config.cold_start_sqp_iterations if cold else 1)
 
-        prev = self._previous_steer_throttle(ego)
         controls = self._initial_guess(prev)
-        iterations = cfg.sqp_iterations if self._plan is not None else max(cfg.sqp_iterations, cfg.cold_start_sqp_iterations)
-        solver_time = 0.0
-        solver_iters = 0
-        accepted = None  # (controls, status, cost) of the last successful iteration
-        status = ""
-        for _ in range(iterations):
-            rollout = self._linearise_and_set(x0, controls, target_arr, prev)
-            if rollout is None:
-                status = "fallback: non-finite linearisation"
+        accepted = None  # (controls, states, status, cost)
+        current_cost = math.inf
+        solver_time, solver_iters, qp_solves, status = 0.0, 0, 0, ""
+        for iteration in range(n_qp):
+            xs = self._linearise_and_set(x0, controls, ref, prev)
+            if xs is None:
+                status = "non-finite linearisation"
                 break
             try:
                 self._problem.solve(solver=self._cp.CLARABEL, warm_start=True, ignore_dpp=False,
@@ -107,21 +132,38 @@ class MPCController:
                 status = str(self._problem.status)
             except (self._cp.SolverError, ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
                 status = f"solver error: {type(exc).__name__}"
+            qp_solves += 1
             stats = self._problem.solver_stats
             if stats is not None:
                 solver_time += float(stats.solve_time or 0.0)
                 solver_iters += int(stats.num_iters or 0)
             if status not in _OK_STATUSES:
                 break
-            u_val = np.stack([np.asarray(c.value, dtype=float) for c in self._controls], axis=1)
-            x_val = np.stack([np.asarray(x.value, dtype=float) for x in self._states], axis=1)
-            if not (np.all(np.isfinite(u_val)) and np.all(np.isfinite(x_val))):
+            u_qp = np.stack([np.asarray(c.value, dtype=float) for c in self._controls], axis=1)
+            x_qp = np.stack([np.asarray(x.value, dtype=float) for x in self._states], axis=1)
+            if not (np.all(np.isfinite(u_qp)) and np.all(np.isfinite(x_qp))):
                 status = "non-finite solution"
                 break
-            controls = self._clip_controls(u_val)
-            accepted = (controls, x_val, status, float(self._problem.value) + self._cost_constant)
+            u_qp = self._clip_controls(u_qp)
+            qp_cost = float(self._problem.value) + self._cost_constant
+            if iteration == 0:
+                # Real-time iteration: the first QP is always taken in full.
+                accepted = (u_qp, x_qp, status, qp_cost)
+                controls = u_qp
+                if n_qp > 1:
+                    current_cost = self._nonlinear_cost(self._rollout(x0, u_qp), u_qp, ref, prev)
+                continue
+            # Later iterations: Gauss-Newton SQP overshoots when the residuals are large, so
+            # shorten the step until the nonlinear cost goes down; stop when it does not.
+            step = self._line_search(x0, controls, u_qp, ref, prev, current_cost)
+            if step is None:
+                break
+            alpha, new_cost = step
+            # Linear in the controls around the same linearisation: blending states is exact.
+            accepted = (controls + alpha * (u_qp - controls), xs + alpha * (x_qp - xs), status, qp_cost)
+            controls, current_cost = accepted[0], new_cost
         if accepted is None:
-            return self._fallback(ego, target, f"fallback: {status}", t_start, solver_time, solver_iters)
+            return self._fallback(ego, target, f"fallback: {status}", t_start, solver_time, solver_iters, qp_solves)
 
         controls, predicted, status, cost = accepted
         self._plan = controls.copy()
@@ -129,9 +171,9 @@ class MPCController:
         self._last_applied = controls[0].copy()
         result = MPCResult(
             control=Control(throttle=float(controls[0, 0]), steer=float(controls[0, 1])),
-            controls=controls, predicted_states=predicted, status=status, ok=True,
-            cost=cost, solve_time_s=time.perf_counter() - t_start, solver_time_s=solver_time,
-            iterations=solver_iters, fallback=False)
+            controls=controls, predicted_states=predicted, status=status, ok=True, cost=cost,
+            solve_time_s=time.perf_counter() - t_start, solver_time_s=solver_time,
+            iterations=solver_iters, fallback=False, qp_solves=qp_solves)
         self.last_result = result
         return result
 
@@ -141,26 +183,25 @@ class MPCController:
         """Which Jacobian entries can be nonzero; the QP multiplies only those (fewer parameters)."""
         rng = np.random.default_rng(0)
         lo, hi = self.throttle_bounds
-        a_nz = np.zeros((4, 4), dtype=bool)
-        b_nz = np.zeros((4, 2), dtype=bool)
+        a_nonzero = np.zeros((4, 4), dtype=bool)
+        b_nonzero = np.zeros((4, 2), dtype=bool)
         for _ in range(_PATTERN_PROBES):
             x = np.array([rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-np.pi, np.pi), rng.uniform(0.5, 30)])
             u = np.array([rng.uniform(lo, hi), rng.uniform(-1, 1)])
             A, B, _ = self.model.linearize(x, u, self.dt)
-            a_nz |= np.asarray(A) != 0
-            b_nz |= np.asarray(B) != 0
-        return a_nz, b_nz
+            a_nonzero |= np.asarray(A) != 0
+            b_nonzero |= np.asarray(B) != 0
+        return a_nonzero, b_nonzero
 
     def _build(self) -> None:
         """The QP, built once. Per solve only the packed parameter vector changes.
 
-        Written for cvxpy's per-solve overhead, which exceeds Clarabel's own time at this size:
-        - one Variable per state/control channel, so quadratic costs are quad_forms of bare Variables
-          with constant matrices (cvxpy adds no auxiliary variable for those);
-        - every parameter-dependent linear cost term sits in one scalar epigraph variable, so the
-          objective cvxpy re-evaluates after each solve is a handful of nodes;
-        - all equalities in one constraint and all inequalities in another (dual unpacking is per
-          constraint object);
+        The layout is chosen for cvxpy's per-solve overhead, which exceeds Clarabel's own time here:
+        - one Variable per state/control channel, so quadratic costs are quad_forms or sum_squares of
+          bare Variables with constant matrices (cvxpy adds no auxiliary variables for those);
+        - parameter-dependent linear cost terms sit in one scalar variable, so the objective cvxpy
+          re-evaluates after each solve has a handful of nodes;
+        - all equalities in one constraint and all inequalities in another (duals unpack per object);
         - one packed Parameter (cvxpy validates each Parameter on assignment).
         """
         cp = self._cp
@@ -176,8 +217,8 @@ class MPCController:
         b_keys = [(int(i), int(m)) for i, m in zip(*np.nonzero(self._b_pattern))]
         sizes = {"x0": 4, "prev_u": 2, **{f"c{i}": H for i in range(4)},
                  **{f"A{i}{j}": H for i, j in a_keys}, **{f"B{i}{m}": H for i, m in b_keys},
-                 "ref_x": H, "ref_y": H, "los_x": H, "los_y": H, "los_offset": H,
-                 "yaw_ref": H, "v_ref": H, "yaw_bar": H}
+                 "ref_x": H, "ref_y": H, "ref_dx_dyaw": H, "ref_dy_dyaw": H,
+                 "los_x": H, "los_y": H, "los_offset": H, "yaw_ref": H, "v_ref": H, "yaw_bar": H}
         self._slices: dict[str, slice] = {}
         start = 0
         for key, size in sizes.items():
@@ -187,7 +228,8 @@ class MPCController:
         self._theta_value = np.zeros(start)
         p = {key: self._theta[sl] for key, sl in self._slices.items()}
 
-        equalities = [cp.hstack(states)[:: H + 1] - p["x0"]]  # the first element of each channel
+        # Dynamics x_{k+1} = A_k x_k + B_k u_k + c_k, one channel at a time, known-zero entries left out.
+        equalities = [cp.hstack(states)[:: H + 1] - p["x0"]]  # element 0 of each channel
         for i in range(4):
             rhs = p[f"c{i}"]
             for r, j in a_keys:
@@ -200,8 +242,8 @@ class MPCController:
 
         lo, hi = self.throttle_bounds
         d_steer = steer - cp.hstack([p["prev_u"][1:2], steer[:-1]])
-        steer_step_max = np.full(H, cfg.max_steer_rate_per_s * self.dt)
-        steer_step_max[0] = cfg.max_steer_rate_per_s * self.step_s  # applied commands change every step_s
+        steer_step_max = np.full(H, self.steer_rate_per_s * self.dt)
+        steer_step_max[0] = self.steer_rate_per_s * self.step_s  # applied commands change every step_s
         inequalities = [  # each expression <= 0
             lo - thr, thr - hi, -1.0 - steer, steer - 1.0,
             d_steer - steer_step_max, -d_steer - steer_step_max,
@@ -210,52 +252,72 @@ class MPCController:
         if cfg.trust_region_yaw_rad > 0:
             yaw_dev = yaw[1:] - p["yaw_bar"]
             inequalities += [yaw_dev - cfg.trust_region_yaw_rad, -yaw_dev - cfg.trust_region_yaw_rad]
-        # w3 |v - v_ref| through an epigraph variable.
-        speed_excess = cp.Variable(H, name="speed_error_bound")
-        inequalities += [v[1:] - p["v_ref"] - speed_excess, p["v_ref"] - v[1:] - speed_excess]
+        speed_error_bound = cp.Variable(H, name="speed_error_bound")  # epigraph of |v - v_ref|
+        inequalities += [v[1:] - p["v_ref"] - speed_error_bound, p["v_ref"] - v[1:] - speed_error_bound]
 
+        # The point d_safe behind the target moves with the ego's heading (D uses it), linearised
+        # around the planned yaw: the QP sees that turning shifts its own reference. ref_x/ref_y
+        # hold r(yaw_bar) - dr/dyaw * yaw_bar, since a product of parameters is not DPP.
+        position_error = cp.Variable(2 * H, name="position_error")
+        equalities.append(position_error - cp.hstack([
+            px[1:] - p["ref_x"] - cp.multiply(p["ref_dx_dyaw"], yaw[1:]),
+            py[1:] - p["ref_y"] - cp.multiply(p["ref_dy_dyaw"], yaw[1:])]))
         # sum_k w (s_k - r_k)^2 = w s'Ms - 2 w r's + w r'r: the quadratic part on the Variable, the
         # linear part in `linear_cost`, the constant r'r added back in numpy (_cost_constant).
-        # Dense: cvxpy re-evaluates the objective after every solve, and dense 11x11 is faster there.
+        # Dense matrices: cvxpy re-evaluates the objective after every solve and dense is faster there.
         future = np.diag(np.r_[0.0, np.ones(H)])  # k = 1..H; k = 0 is fixed by x0
-        diff = np.eye(H) - np.eye(H, k=-1)  # first differences; the first row is completed by prev_u
+        diff = np.eye(H) - np.eye(H, k=-1)  # first differences; row 0 is completed by prev_u
         rate_form = diff.T @ diff
         linear_cost = cp.Variable(name="linear_cost")
         equalities.append(cp.reshape(
             linear_cost
-            + 2 * cfg.position_weight * (p["ref_x"] @ px[1:] + p["ref_y"] @ py[1:])
             + 2 * cfg.yaw_weight * (p["yaw_ref"] @ yaw[1:])
             + 2 * cfg.steer_rate_weight * (p["prev_u"][1] * steer[0])
             + 2 * cfg.throttle_rate_weight * (p["prev_u"][0] * thr[0]), (1,), order="C"))
-        cost = (cfg.position_weight * (cp.quad_form(px, future) + cp.quad_form(py, future))
+        cost = (cfg.position_weight * cp.sum_squares(position_error)
                 + cfg.yaw_weight * cp.quad_form(yaw, future)
+                + cfg.velocity_weight * cp.sum(speed_error_bound)
                 + cfg.steer_rate_weight * cp.quad_form(steer, rate_form)
                 + cfg.throttle_rate_weight * cp.quad_form(thr, rate_form)
-                + cfg.velocity_weight * cp.sum(speed_excess)
                 + linear_cost)
         if cfg.range_weight > 0:
-            # Released code's (|p_ref - p| - d_safe)^2, linearised along the planned line of sight.
+            # The released code's (|p_ref - p| - d_safe)^2, linearised along the planned line of sight.
             range_error = cp.Variable(H, name="range_error")
             equalities.append(range_error - (cp.multiply(p["los_x"], px[1:]) + cp.multiply(p["los_y"], py[1:])
                                              - p["los_offset"]))
             cost = cost + cfg.range_weight * cp.sum_squares(range_error)
-        self._problem = cp.Problem(cp.Minimize(cost),
-                                   [cp.hstack(equalities) == 0, cp.hstack(inequalities) <= 0])
+        self._problem = cp.Problem(cp.Minimize(cost), [cp.hstack(equalities) == 0, cp.hstack(inequalities) <= 0])
+        if not self._problem.is_dcp(dpp=True):
+            raise SolverError("MPC problem is not DPP; every solve would recompile it")
         # Presolve off keeps Clarabel's data-update path (no re-allocation between solves).
         self._solver_opts = {"presolve_enable": False}
 
-    def is_dpp(self) -> bool:
-        return bool(self._problem.is_dcp(dpp=True))
-
     # --------------------------------------------------------------------------------- each step
 
-    def _previous_steer_throttle(self, ego: EgoState) -> np.ndarray:
+    def _reference(self, target_arr: np.ndarray, ego_yaw: float) -> _Reference:
+        tx, ty, tyaw, tv = target_arr
+        tv = max(0.0, float(tv))
+        heading = np.array([math.cos(tyaw), math.sin(tyaw)])
+        times = self.dt * np.arange(1, self.horizon + 1)
+        target_xy = np.array([tx, ty]) + tv * times[:, None] * heading
+        return _Reference(
+            target_xy=target_xy, heading=heading,
+            yaw=unwrap_near(float(tyaw), ego_yaw),  # no 2*pi jumps in the yaw error
+            speed=tv, d_safe=self.gap_length_m * (1.0 + self.config.safe_distance_gain_per_mps * tv))
+
+    def _previous_command(self, ego: EgoState) -> np.ndarray:
+        """Throttle and steer in force now: the last command, else the wheel angle the state reports."""
         if self._last_applied is not None:
             return self._last_applied.copy()
-        return np.array([min(max(0.0, self.throttle_bounds[0]), self.throttle_bounds[1]), 0.0])
+        lo, hi = self.throttle_bounds
+        steer = 0.0
+        scale = _steer_rad_per_unit(self.model)
+        if scale and math.isfinite(ego.steer_rad):
+            steer = float(np.clip(ego.steer_rad / scale, -1.0, 1.0))
+        return np.array([min(max(0.0, lo), hi), steer])
 
     def _initial_guess(self, prev: np.ndarray) -> np.ndarray:
-        """The previous plan advanced by the time since it was made (zero-order hold), else hold prev."""
+        """The last plan advanced by one more simulation step (zero-order hold), else hold prev."""
         H = self.horizon
         if self._plan is None:
             return np.tile(prev, (H, 1))
@@ -273,7 +335,8 @@ class MPCController:
             xs[k + 1, 3] = max(0.0, xs[k + 1, 3])
         return xs
 
-    def _linearise_and_set(self, x0, controls, target_arr, prev) -> np.ndarray | None:
+    def _linearise_and_set(self, x0, controls, ref: _Reference, prev) -> np.ndarray | None:
+        """Roll out `controls`, linearise along it, write every QP parameter. Returns the rollout."""
         cfg = self.config
         H, dt = self.horizon, self.dt
         xs = np.empty((H + 1, 4))
@@ -289,24 +352,21 @@ class MPCController:
         if not (np.all(np.isfinite(a_vals)) and np.all(np.isfinite(b_vals)) and np.all(np.isfinite(c_vals))):
             return None
         if np.any(a_vals[:, ~self._a_pattern] != 0) or np.any(b_vals[:, ~self._b_pattern] != 0):
-            # A Jacobian entry the probes never saw nonzero: widen the pattern and rebuild once.
+            # A Jacobian entry the probes never saw nonzero: widen the pattern and rebuild.
             self._a_pattern |= np.any(a_vals != 0, axis=0)
             self._b_pattern |= np.any(b_vals != 0, axis=0)
             self._build()
 
-        tx, ty, tyaw, tv = target_arr
-        tv = max(0.0, tv)
-        times = dt * np.arange(1, H + 1)
-        ctx, sty = math.cos(tyaw), math.sin(tyaw)
-        target_xy = np.stack([tx + tv * ctx * times, ty + tv * sty * times], axis=1)
         yaw_bar = xs[1:, 2]
-        d_safe = self.length_for_gap_m * (1.0 + cfg.safe_distance_gain_per_mps * tv)
-        offset = cfg.heading_blend * d_safe * np.stack([np.cos(yaw_bar) + ctx, np.sin(yaw_bar) + sty], axis=1)
-        los = target_xy - xs[1:, 0:2]
+        ego_heading = np.stack([np.cos(yaw_bar), np.sin(yaw_bar)], axis=1)
+        blend = cfg.heading_blend * ref.d_safe
+        # r(yaw) = p_target - w2 d_safe (h_ego(yaw) + h_ref) ~ r(yaw_bar) + dr/dyaw (yaw - yaw_bar)
+        ref_xy = ref.target_xy - blend * (ego_heading + ref.heading)
+        dref_dyaw = blend * np.stack([ego_heading[:, 1], -ego_heading[:, 0]], axis=1)
+        ref_at_zero_yaw = ref_xy - dref_dyaw * yaw_bar[:, None]
+        los = ref.target_xy - xs[1:, 0:2]
         los_norm = np.linalg.norm(los, axis=1, keepdims=True)
-        los_unit = np.where(los_norm > 1e-6, los / np.maximum(los_norm, 1e-6), np.array([[ctx, sty]]))
-        # Target yaw unwrapped next to the ego's continuous yaw: no 2*pi jumps in the yaw error.
-        yaw_ref = unwrap_near(tyaw, float(x0[2]))
+        los_unit = np.where(los_norm > 1e-6, los / np.maximum(los_norm, 1e-6), ref.heading[None, :])
 
         put = self._put
         put("x0", x0)
@@ -317,17 +377,18 @@ class MPCController:
             put(f"A{i}{j}", a_vals[:, i, j])
         for i, m in zip(*np.nonzero(self._b_pattern)):
             put(f"B{i}{m}", b_vals[:, i, m])
-        ref_xy = target_xy - offset
-        put("ref_x", ref_xy[:, 0])
-        put("ref_y", ref_xy[:, 1])
+        put("ref_x", ref_at_zero_yaw[:, 0])
+        put("ref_y", ref_at_zero_yaw[:, 1])
+        put("ref_dx_dyaw", dref_dyaw[:, 0])
+        put("ref_dy_dyaw", dref_dyaw[:, 1])
         put("los_x", los_unit[:, 0])
         put("los_y", los_unit[:, 1])
-        put("los_offset", np.sum(los_unit * target_xy, axis=1) - d_safe)
-        put("yaw_ref", np.full(H, yaw_ref))
-        put("v_ref", np.full(H, tv))
+        put("los_offset", np.sum(los_unit * ref.target_xy, axis=1) - ref.d_safe)
+        put("yaw_ref", np.full(H, ref.yaw))
+        put("v_ref", np.full(H, ref.speed))
         put("yaw_bar", yaw_bar)
         self._theta.value = self._theta_value.copy()
-        self._cost_constant = (cfg.position_weight * float(np.sum(ref_xy ** 2)) + cfg.yaw_weight * H * yaw_ref ** 2
+        self._cost_constant = (cfg.yaw_weight * H * ref.yaw ** 2
                                + cfg.steer_rate_weight * prev[1] ** 2 + cfg.throttle_rate_weight * prev[0] ** 2)
         return xs
 
@@ -335,55 +396,94 @@ class MPCController:
         self._theta_value[self._slices[key]] = value
 
     def _clip_controls(self, u: np.ndarray) -> np.ndarray:
+        """Clarabel meets bounds to its tolerance only; the plant and the next QP want them exact."""
         lo, hi = self.throttle_bounds
-        out = u.copy()
-        out[:, 0] = np.clip(out[:, 0], lo, hi)
-        out[:, 1] = np.clip(out[:, 1], -1.0, 1.0)
-        return out
+        return np.stack([np.clip(u[:, 0], lo, hi), np.clip(u[:, 1], -1.0, 1.0)], axis=1)
+
+    def _nonlinear_cost(self, xs: np.ndarray, controls: np.ndarray, ref: _Reference, prev: np.ndarray) -> float:
+        """The cost the QP approximates, on a nonlinear rollout (for the SQP line search)."""
+        cfg = self.config
+        pos, yaw, v = xs[1:, 0:2], xs[1:, 2], xs[1:, 3]
+        ego_heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
+        point = ref.target_xy - cfg.heading_blend * ref.d_safe * (ego_heading + ref.heading)
+        rng = np.linalg.norm(ref.target_xy - pos, axis=1) - ref.d_safe
+        d_u = np.diff(np.vstack([prev, controls]), axis=0)
+        return float(cfg.position_weight * np.sum((pos - point) ** 2) + cfg.range_weight * np.sum(rng ** 2)
+                     + cfg.yaw_weight * np.sum((yaw - ref.yaw) ** 2)
+                     + cfg.velocity_weight * np.sum(np.abs(v - ref.speed))
+                     + cfg.steer_rate_weight * np.sum(d_u[:, 1] ** 2) + cfg.throttle_rate_weight * np.sum(d_u[:, 0] ** 2))
+
+    def _line_search(self, x0, controls, u_qp, ref, prev, current_cost):
+        for alpha in _LINE_SEARCH_STEPS:
+            candidate = controls + alpha * (u_qp - controls)  # convex combination: still feasible
+            cost = self._nonlinear_cost(self._rollout(x0, candidate), candidate, ref, prev)
+            if cost < current_cost - 1e-9:
+                return alpha, cost
+        return None
 
     # ---------------------------------------------------------------------------------- fallback
 
-    def _safe_control(self, ego: EgoState, target: VehicleState | None) -> Control:
-        """No plan to fall back on: coast (paper model) or brake moderately (bicycle), steer toward target."""
-        lo, hi = self.throttle_bounds
-        throttle = lo * self.config.fallback_brake_fraction if lo < 0 else max(lo, 0.0)
+    def _safe_control(self, ego: EgoState, target: VehicleState) -> Control:
+        """No plan to fall back on: coast (paper model) or brake moderately, steer toward the target."""
+        lo, _ = self.throttle_bounds
+        throttle = lo * self.config.fallback_brake_fraction if lo < 0 else 0.0
         prev_steer = float(self._last_applied[1]) if self._last_applied is not None else 0.0
         steer = 0.0
-        values = [ego.x, ego.y, ego.yaw, ego.v] + ([target.x, target.y] if target is not None else [])
-        if target is not None and np.all(np.isfinite(values)):
+        finite = np.all(np.isfinite([ego.x, ego.y, ego.yaw, ego.v, target.x, target.y]))
+        if finite:
             bearing_error = float(wrap_angle(math.atan2(target.y - ego.y, target.x - ego.x) - ego.yaw))
             _, B, _ = self.model.linearize(np.array([ego.x, ego.y, ego.yaw, max(ego.v, 0.0)]),
                                            np.array([0.0, 0.0]), self.dt)
-            yaw_rate_per_steer = abs(B[2, 1]) / self.dt
-            # Turn the bearing error away in about a second.
-            steer = bearing_error / max(yaw_rate_per_steer, 1e-3) if math.isfinite(yaw_rate_per_steer) else 0.0
+            yaw_rate_per_steer = abs(float(B[2, 1])) / self.dt
+            steer = bearing_error / max(yaw_rate_per_steer * _FALLBACK_TURN_S, 1e-3)
         if not math.isfinite(steer):
             steer = 0.0
-        max_step = self.config.max_steer_rate_per_s * self.step_s
+        max_step = self.steer_rate_per_s * self.step_s
         steer = float(np.clip(np.clip(steer, prev_steer - max_step, prev_steer + max_step), -1.0, 1.0))
         return Control(throttle=float(throttle), steer=steer)
 
-    def _remember_fallback(self, control: Control) -> None:
-        self._last_applied = np.array([control.throttle, control.steer])
-
-    def _fallback(self, ego, target, status, t_start, solver_time, solver_iters) -> MPCResult:
+    def _fallback(self, ego, target, status, t_start, solver_time, solver_iters, qp_solves) -> MPCResult:
+        """A failed solve: the last plan advanced by one step while it lasts, else a safe command."""
         self.failures += 1
         H = self.horizon
-        plan_left = self._plan is not None and self._plan_age_s + self.step_s < H * self.dt - 1e-9
-        if plan_left:
+        if self._plan is not None and self._plan_age_s + self.step_s < H * self.dt - 1e-9:
             controls = self._initial_guess(self._last_applied if self._last_applied is not None else np.zeros(2))
-            self._plan_age_s += self.step_s  # keep consuming the same plan on repeated failures
+            self._plan_age_s += self.step_s  # repeated failures keep consuming the same plan
             control = Control(throttle=float(controls[0, 0]), steer=float(controls[0, 1]))
         else:
             self._plan = None
             control = self._safe_control(ego, target)
             controls = np.tile([control.throttle, control.steer], (H, 1))
-        self._remember_fallback(control)
-        x0 = np.array([ego.x, ego.y, ego.yaw, max(0.0, ego.v) if math.isfinite(ego.v) else 0.0])
-        states = self._rollout(x0, controls) if np.all(np.isfinite(x0)) else np.full((H + 1, 4), np.nan)
+        self._last_applied = np.array([control.throttle, control.steer])
+        x0 = np.array([ego.x, ego.y, ego.yaw, ego.v], dtype=float)
+        if np.all(np.isfinite(x0)):
+            x0[3] = max(0.0, x0[3])
+            states = self._rollout(x0, controls)
+        else:
+            states = np.full((H + 1, 4), np.nan)
         result = MPCResult(
             control=control, controls=controls, predicted_states=states, status=status, ok=False,
             cost=float("nan"), solve_time_s=time.perf_counter() - t_start, solver_time_s=solver_time,
-            iterations=solver_iters, fallback=True)
+            iterations=solver_iters, fallback=True, qp_solves=qp_solves)
         self.last_result = result
         return result
+
+
+def _steer_rad_per_unit(model) -> float | None:
+    """Wheel (or yaw-gain) angle per unit steer command, as the model stores it in steer_rad."""
+    params = getattr(model, "p", None)
+    for name in ("max_steer_rad", "steer_gain_rad"):
+        value = getattr(params, name, None)
+        if value:
+            return float(value)
+    return None
+
+
+def _model_steer_rate_limit(model) -> float:
+    """Full-lock units per second the plant itself allows (bicycle); inf when it has no limit."""
+    params = getattr(model, "p", None)
+    rate = getattr(params, "max_steer_rate_radps", None)
+    max_steer = getattr(params, "max_steer_rad", None)
+    if rate and max_steer:
+        return float(rate) / float(max_steer)
+    return math.inf
