@@ -30,6 +30,18 @@ EXTEND_WHEN_EDGES_LEFT = 3
 MIN_RANDOM_LEG_M = 300.0
 
 _live_instance: Optional["Traffic"] = None
+_component_cache: dict[tuple[str, float], frozenset[str]] = {}
+
+
+def _largest_component(net_path: Path) -> frozenset[str]:
+    """Edges of the largest strongly connected component (cached per file and mtime)."""
+    from .networks import strong_components
+
+    key = (str(net_path), net_path.stat().st_mtime)
+    if key not in _component_cache:
+        components = strong_components(net_path)
+        _component_cache[key] = components[0] if components else frozenset()
+    return _component_cache[key]
 
 
 def _libsumo():
@@ -151,11 +163,8 @@ class Traffic:
             raise RouteError(f"{self.net_path}: network has no edge that passenger cars may use")
         # Random routes stay in the largest strongly connected part, so that they can always go on
         # (real OSM networks have one-way stubs and islands).
-        from .networks import strong_components
-
-        components = strong_components(self.net_path)
-        if components:
-            core = components[0]
+        core = _largest_component(self.net_path)
+        if core:
             self._passenger_edges = [e for e in self._passenger_edges if e in core]
         self._tls_ids = tuple(sorted(ts.trafficlight.getIDList()))
 

@@ -27,6 +27,12 @@ _OK_STATUSES = ("optimal", "optimal_inaccurate")
 _PATTERN_PROBES = 24
 # Step fractions tried by the SQP line search (iterations after the first).
 _LINE_SEARCH_STEPS = (1.0, 0.5, 0.25)
+# L1 weight on drive + brake (split throttle): only breaks the tie so that one of them is zero.
+_SPLIT_THROTTLE_L1 = 1e-3
+# Stopping-distance table: speeds 0.._MAX in steps of _STEP, each simulated for at most _HORIZON.
+_STOP_TABLE_MAX_MPS = 40.0
+_STOP_TABLE_STEP_MPS = 1.0
+_STOP_TABLE_HORIZON_S = 60.0
 # Bearing error (rad) the no-plan fallback turns away in this many seconds.
 _FALLBACK_TURN_S = 1.0
 
@@ -48,13 +54,15 @@ class MPCResult:
 
 @dataclass(frozen=True)
 class _Reference:
-    """The target's constant-velocity prediction over the horizon and what the cost derives from it."""
+    """The target's predicted motion over the horizon and what the cost derives from it."""
 
     target_xy: np.ndarray  # (H, 2)
     heading: np.ndarray  # (2,) unit vector of the target's heading
     yaw: float  # target yaw unwrapped next to the ego's continuous yaw
-    speed: float
-    d_safe: float  # L (1 + w1 v_ref)
+    speed: np.ndarray  # (H,) predicted target speed, v_ref
+    accel: float  # acceleration used in the prediction (0 for constant velocity)
+    d_safe: np.ndarray  # (H,) L (1 + w1 v_ref)
+    min_gap: float  # centre distance the clearance term keeps: half of both lengths + clearance_m
 
 
 class MPCController:
@@ -80,6 +88,9 @@ class MPCController:
         self.gap_length_m = config.safe_distance_length_m or float(model.length_m)
         self.steer_rate_per_s = min(config.max_steer_rate_per_s, _model_steer_rate_limit(model))
         self._a_pattern, self._b_pattern = self._probe_pattern()
+        self._split_throttle = self.throttle_bounds[0] < 0
+        self._drive_gain, self._brake_gain = self._nominal_throttle_gains()
+        self._stop_speeds, self._stop_distances = self._stopping_table()
         self._build()
         self.failures = 0
         self.last_result: MPCResult | None = None
@@ -90,7 +101,7 @@ class MPCController:
     def reset(self) -> None:
         """Forget the previous plan and command (a new episode). `failures` keeps counting."""
         self._plan: np.ndarray | None = None  # (H, 2) controls of the last accepted plan
-        self._plan_age_s = 0.0  # time since that plan was made, in simulation steps consumed
+        self._plan_age_s = 0.0  # simulation time consumed from that plan by fallbacks since it was made
         self._last_applied: np.ndarray | None = None  # (2,) the last command returned
 
     def is_dpp(self) -> bool:
@@ -103,16 +114,21 @@ class MPCController:
             control = Control(throttle=float(throttle), steer=0.0)
             self._plan = None  # what we apply now is not that plan any more
             self._last_applied = np.array([control.throttle, control.steer])
+            self.last_result = None  # no solve this step
             return control
         return self.solve(obs.ego, obs.target_estimate).control
 
     def solve(self, ego: EgoState, target: VehicleState) -> MPCResult:
         t_start = time.perf_counter()
-        x0 = np.array([ego.x, ego.y, ego.yaw, max(0.0, ego.v)], dtype=float)
+        x0 = np.array([ego.x, ego.y, ego.yaw, ego.v], dtype=float)
         target_arr = np.array([target.x, target.y, target.yaw, target.v], dtype=float)
         if not (np.all(np.isfinite(x0)) and np.all(np.isfinite(target_arr))):
             return self._fallback(ego, target, "fallback: non-finite input", t_start, 0.0, 0, 0)
-        ref = self._reference(target_arr, float(x0[2]))
+        x0[3] = max(0.0, x0[3])
+        target_length = float(target.length_m) if math.isfinite(target.length_m) and target.length_m > 0 \
+            else float(self.model.length_m)
+        accel = float(target.accel_mps2) if math.isfinite(target.accel_mps2) else 0.0
+        ref = self._reference(target_arr, float(x0[2]), target_length, accel)
         prev = self._previous_command(ego)
         cold = self._plan is None
         n_qp = max(self.config.sqp_iterations, self.config.cold_start_sqp_iterations if cold else 1)
@@ -126,20 +142,22 @@ class MPCController:
             if xs is None:
                 status = "non-finite linearisation"
                 break
+            qp_solves += 1
             try:
                 self._problem.solve(solver=self._cp.CLARABEL, warm_start=True, ignore_dpp=False,
                                     **self._solver_opts)
                 status = str(self._problem.status)
-            except (self._cp.SolverError, ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
-                status = f"solver error: {type(exc).__name__}"
-            qp_solves += 1
-            stats = self._problem.solver_stats
-            if stats is not None:
+                stats = self._problem.solver_stats
                 solver_time += float(stats.solve_time or 0.0)
                 solver_iters += int(stats.num_iters or 0)
+            except (self._cp.SolverError, ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+                status = f"solver error: {type(exc).__name__}"
             if status not in _OK_STATUSES:
                 break
-            u_qp = np.stack([np.asarray(c.value, dtype=float) for c in self._controls], axis=1)
+            throttle = np.asarray(self._drive.value, dtype=float)
+            if self._brake is not None:
+                throttle = throttle - np.asarray(self._brake.value, dtype=float)
+            u_qp = np.stack([throttle, np.asarray(self._steer.value, dtype=float)], axis=1)
             x_qp = np.stack([np.asarray(x.value, dtype=float) for x in self._states], axis=1)
             if not (np.all(np.isfinite(u_qp)) and np.all(np.isfinite(x_qp))):
                 status = "non-finite solution"
@@ -193,6 +211,49 @@ class MPCController:
             b_nonzero |= np.asarray(B) != 0
         return a_nonzero, b_nonzero
 
+    def _nominal_throttle_gains(self) -> tuple[float, float]:
+        """d v' / d throttle for half throttle and for half brake at a typical speed."""
+        x = np.array([0.0, 0.0, 0.0, 5.0])
+        drive = abs(float(self.model.linearize(x, np.array([0.5 * self.throttle_bounds[1], 0.0]), self.dt)[1][3, 0]))
+        if not self._split_throttle:
+            return drive, drive
+        brake = abs(float(self.model.linearize(x, np.array([0.5 * self.throttle_bounds[0], 0.0]), self.dt)[1][3, 0]))
+        if not (drive > 0 and brake > 0):
+            raise SolverError(f"{type(self.model).__name__}: throttle has no effect on speed")
+        return drive, brake
+
+    def _stopping_table(self):
+        """Distance the ego needs to stop from each speed at its lowest throttle (model.step itself)."""
+        speeds = np.arange(0.0, _STOP_TABLE_MAX_MPS + 1e-9, _STOP_TABLE_STEP_MPS)
+        lowest = Control(throttle=self.throttle_bounds[0], steer=0.0)
+        distances = np.zeros_like(speeds)
+        for i, speed in enumerate(speeds[1:], start=1):
+            state, travelled = EgoState(0.0, 0.0, 0.0, float(speed)), 0.0
+            for _ in range(int(_STOP_TABLE_HORIZON_S / self.dt)):
+                state = self.model.step(state, lowest, self.dt)
+                travelled = state.x
+                if state.v < 0.01:
+                    break
+            distances[i] = travelled
+        return speeds, distances
+
+    def _stopping_distance(self, speed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Stopping distance and its slope d s / d v at each speed (piecewise linear in the table)."""
+        speed = np.asarray(speed, dtype=float)
+        dist = np.interp(speed, self._stop_speeds, self._stop_distances)
+        idx = np.clip(np.searchsorted(self._stop_speeds, speed, side="right") - 1, 0, len(self._stop_speeds) - 2)
+        slope = (self._stop_distances[idx + 1] - self._stop_distances[idx]) / _STOP_TABLE_STEP_MPS
+        beyond = speed > self._stop_speeds[-1]
+        dist = np.where(beyond, self._stop_distances[-1] + slope * (speed - self._stop_speeds[-1]), dist)
+        return dist, slope
+
+    def _target_stopping_distance(self, ref: _Reference) -> np.ndarray:
+        """As the ego would stop from the target's speed, or sooner if it is braking harder now."""
+        own, _ = self._stopping_distance(ref.speed)
+        if ref.accel < 0:
+            return np.minimum(own, ref.speed ** 2 / (2.0 * -ref.accel))
+        return own
+
     def _build(self) -> None:
         """The QP, built once. Per solve only the packed parameter vector changes.
 
@@ -208,17 +269,32 @@ class MPCController:
         cfg = self.config
         H = self.horizon
         states = [cp.Variable(H + 1, name=n) for n in ("x", "y", "yaw", "v")]
-        controls = [cp.Variable(H, name=n) for n in ("throttle", "steer")]
-        self._states, self._controls = states, controls
+        steer = cp.Variable(H, name="steer")
+        self._states, self._steer = states, steer
         px, py, yaw, v = states
-        thr, steer = controls
+        lo, hi = self.throttle_bounds
+        if self._split_throttle:
+            # throttle = drive - brake, each >= 0 with its own gain: a kinked throttle map (the
+            # bicycle's 3.5 vs 8 m/s^2) is then exact instead of linearised at the kink, where the
+            # gain used would flip with the sign of the planned throttle and the throttle with it.
+            self._drive = cp.Variable(H, name="drive")
+            self._brake = cp.Variable(H, name="brake")
+            thr = self._drive - self._brake
+            # Rate cost on the acceleration it asks for (nominal gains), so that pressing both at
+            # once never pays; a tiny L1 on both picks the one that is pressed alone.
+            accel_like = self._drive - (self._brake_gain / self._drive_gain) * self._brake
+        else:
+            self._drive, self._brake = cp.Variable(H, name="throttle"), None
+            thr = accel_like = self._drive
 
         a_keys = [(int(i), int(j)) for i, j in zip(*np.nonzero(self._a_pattern))]
         b_keys = [(int(i), int(m)) for i, m in zip(*np.nonzero(self._b_pattern))]
+        brake_keys = [(i, m) for i, m in b_keys if m == 0] if self._split_throttle else []
         sizes = {"x0": 4, "prev_u": 2, **{f"c{i}": H for i in range(4)},
                  **{f"A{i}{j}": H for i, j in a_keys}, **{f"B{i}{m}": H for i, m in b_keys},
+                 **{f"Bbrake{i}": H for i, _ in brake_keys},
                  "ref_x": H, "ref_y": H, "ref_dx_dyaw": H, "ref_dy_dyaw": H,
-                 "los_x": H, "los_y": H, "los_offset": H, "yaw_ref": H, "v_ref": H, "yaw_bar": H}
+                 "los_x": H, "los_y": H, "los_offset": H, "clearance_rhs": H, "stop_slope": H, "yaw_ref": H, "v_ref": H, "yaw_bar": H}
         self._slices: dict[str, slice] = {}
         start = 0
         for key, size in sizes.items():
@@ -237,15 +313,21 @@ class MPCController:
                     rhs = rhs + cp.multiply(p[f"A{r}{j}"], states[j][:-1])
             for r, m in b_keys:
                 if r == i:
-                    rhs = rhs + cp.multiply(p[f"B{r}{m}"], controls[m])
+                    rhs = rhs + cp.multiply(p[f"B{r}{m}"], self._drive if m == 0 else steer)
+            for r, _ in brake_keys:
+                if r == i:
+                    rhs = rhs - cp.multiply(p[f"Bbrake{r}"], self._brake)
             equalities.append(states[i][1:] - rhs)
 
-        lo, hi = self.throttle_bounds
         d_steer = steer - cp.hstack([p["prev_u"][1:2], steer[:-1]])
         steer_step_max = np.full(H, self.steer_rate_per_s * self.dt)
         steer_step_max[0] = self.steer_rate_per_s * self.step_s  # applied commands change every step_s
-        inequalities = [  # each expression <= 0
-            lo - thr, thr - hi, -1.0 - steer, steer - 1.0,
+        if self._split_throttle:
+            throttle_bounds = [-self._drive, self._drive - hi, -self._brake, self._brake + lo]
+        else:
+            throttle_bounds = [lo - thr, thr - hi]
+        inequalities = throttle_bounds + [  # each expression <= 0
+            -1.0 - steer, steer - 1.0,
             d_steer - steer_step_max, -d_steer - steer_step_max,
             -v[1:],
         ]
@@ -273,37 +355,63 @@ class MPCController:
             linear_cost
             + 2 * cfg.yaw_weight * (p["yaw_ref"] @ yaw[1:])
             + 2 * cfg.steer_rate_weight * (p["prev_u"][1] * steer[0])
-            + 2 * cfg.throttle_rate_weight * (p["prev_u"][0] * thr[0]), (1,), order="C"))
+            + 2 * cfg.throttle_rate_weight * (p["prev_u"][0] * accel_like[0]), (1,), order="C"))
         cost = (cfg.position_weight * cp.sum_squares(position_error)
                 + cfg.yaw_weight * cp.quad_form(yaw, future)
                 + cfg.velocity_weight * cp.sum(speed_error_bound)
                 + cfg.steer_rate_weight * cp.quad_form(steer, rate_form)
-                + cfg.throttle_rate_weight * cp.quad_form(thr, rate_form)
                 + linear_cost)
+        if self._split_throttle:
+            throttle_rate = cp.Variable(H, name="accel_like")  # a bare Variable for the quad_form
+            equalities.append(throttle_rate - accel_like)
+            cost = (cost + cfg.throttle_rate_weight * cp.quad_form(throttle_rate, rate_form)
+                    + _SPLIT_THROTTLE_L1 * cp.sum(self._drive + self._brake))
+        else:
+            cost = cost + cfg.throttle_rate_weight * cp.quad_form(self._drive, rate_form)
+        along_los = cp.multiply(p["los_x"], px[1:]) + cp.multiply(p["los_y"], py[1:])
         if cfg.range_weight > 0:
             # The released code's (|p_ref - p| - d_safe)^2, linearised along the planned line of sight.
             range_error = cp.Variable(H, name="range_error")
-            equalities.append(range_error - (cp.multiply(p["los_x"], px[1:]) + cp.multiply(p["los_y"], py[1:])
-                                             - p["los_offset"]))
+            equalities.append(range_error - (along_los - p["los_offset"]))
             cost = cost + cfg.range_weight * cp.sum_squares(range_error)
+        if cfg.clearance_weight > 0:
+            # gap_k >= min_gap + s_stop(v_k) - s_stop(v_ref,k): the centres stay half of both lengths
+            # plus clearance_m apart even if both then stop the way the ego can. Along the planned line
+            # of sight (convex inner approximation of staying outside a disc); s_stop linearised around
+            # the planned speed. Soft with an exact L1 penalty: without a brake it cannot always hold.
+            clearance_slack = cp.Variable(H, name="clearance_slack")
+            inequalities += [p["clearance_rhs"] + along_los + cp.multiply(p["stop_slope"], v[1:]) - clearance_slack,
+                             -clearance_slack]
+            cost = cost + cfg.clearance_weight * cp.sum(clearance_slack)
         self._problem = cp.Problem(cp.Minimize(cost), [cp.hstack(equalities) == 0, cp.hstack(inequalities) <= 0])
         if not self._problem.is_dcp(dpp=True):
             raise SolverError("MPC problem is not DPP; every solve would recompile it")
         # Presolve off keeps Clarabel's data-update path (no re-allocation between solves).
-        self._solver_opts = {"presolve_enable": False}
+        # Iterative refinement off: ~0.4 ms less per solve, identical closed loops (docs/mpc.md).
+        self._solver_opts = {"presolve_enable": False, "iterative_refinement_enable": False}
 
     # --------------------------------------------------------------------------------- each step
 
-    def _reference(self, target_arr: np.ndarray, ego_yaw: float) -> _Reference:
+    def _reference(self, target_arr: np.ndarray, ego_yaw: float, target_length_m: float,
+                   target_accel_mps2: float) -> _Reference:
+        """Target prediction along its current heading: constant speed (released code), or with
+        config.target_prediction = "constant_acceleration" its reported acceleration until it stops."""
         tx, ty, tyaw, tv = target_arr
         tv = max(0.0, float(tv))
+        accel = target_accel_mps2 if self.config.target_prediction == "constant_acceleration" else 0.0
         heading = np.array([math.cos(tyaw), math.sin(tyaw)])
         times = self.dt * np.arange(1, self.horizon + 1)
-        target_xy = np.array([tx, ty]) + tv * times[:, None] * heading
+        if accel < 0 and tv > 0:
+            moving = np.minimum(times, tv / -accel)  # it stops and stays
+            travelled = tv * moving + 0.5 * accel * moving ** 2
+        else:
+            travelled = tv * times + 0.5 * accel * times ** 2
+        speed = np.maximum(0.0, tv + accel * times)
         return _Reference(
-            target_xy=target_xy, heading=heading,
+            target_xy=np.array([tx, ty]) + travelled[:, None] * heading, heading=heading,
             yaw=unwrap_near(float(tyaw), ego_yaw),  # no 2*pi jumps in the yaw error
-            speed=tv, d_safe=self.gap_length_m * (1.0 + self.config.safe_distance_gain_per_mps * tv))
+            speed=speed, accel=accel, d_safe=self.gap_length_m * (1.0 + self.config.safe_distance_gain_per_mps * speed),
+            min_gap=0.5 * (float(self.model.length_m) + target_length_m) + self.config.clearance_m)
 
     def _previous_command(self, ego: EgoState) -> np.ndarray:
         """Throttle and steer in force now: the last command, else the wheel angle the state reports."""
@@ -344,12 +452,24 @@ class MPCController:
         a_vals = np.empty((H, 4, 4))
         b_vals = np.empty((H, 4, 2))
         c_vals = np.empty((H, 4))
+        brake_vals = np.zeros((H, 4))  # split throttle: B's throttle column on the brake side
+        lo, hi = self.throttle_bounds
         for k in range(H):
             A, B, c = self.model.linearize(xs[k], controls[k], dt)
             a_vals[k], b_vals[k], c_vals[k] = A, B, c
+            if self._split_throttle:
+                # c is consistent with either side: at u_bar only the side it lies on is nonzero.
+                other = np.array([0.5 * (lo if controls[k, 0] >= 0 else hi), controls[k, 1]])
+                B_other = self.model.linearize(xs[k], other, dt)[1]
+                if controls[k, 0] >= 0:
+                    brake_vals[k] = B_other[:, 0]
+                else:
+                    brake_vals[k] = B[:, 0]
+                    b_vals[k, :, 0] = B_other[:, 0]
             xs[k + 1] = A @ xs[k] + B @ controls[k] + c
             xs[k + 1, 3] = max(0.0, xs[k + 1, 3])
-        if not (np.all(np.isfinite(a_vals)) and np.all(np.isfinite(b_vals)) and np.all(np.isfinite(c_vals))):
+        if not (np.all(np.isfinite(a_vals)) and np.all(np.isfinite(b_vals)) and np.all(np.isfinite(c_vals))
+                and np.all(np.isfinite(brake_vals))):
             return None
         if np.any(a_vals[:, ~self._a_pattern] != 0) or np.any(b_vals[:, ~self._b_pattern] != 0):
             # A Jacobian entry the probes never saw nonzero: widen the pattern and rebuild.
@@ -359,7 +479,7 @@ class MPCController:
 
         yaw_bar = xs[1:, 2]
         ego_heading = np.stack([np.cos(yaw_bar), np.sin(yaw_bar)], axis=1)
-        blend = cfg.heading_blend * ref.d_safe
+        blend = cfg.heading_blend * ref.d_safe[:, None]
         # r(yaw) = p_target - w2 d_safe (h_ego(yaw) + h_ref) ~ r(yaw_bar) + dr/dyaw (yaw - yaw_bar)
         ref_xy = ref.target_xy - blend * (ego_heading + ref.heading)
         dref_dyaw = blend * np.stack([ego_heading[:, 1], -ego_heading[:, 0]], axis=1)
@@ -370,27 +490,40 @@ class MPCController:
 
         put = self._put
         put("x0", x0)
-        put("prev_u", prev)
+        prev_rate = np.array([self._accel_like(prev[0]), prev[1]])
+        put("prev_u", prev_rate)
         for i in range(4):
             put(f"c{i}", c_vals[:, i])
         for i, j in zip(*np.nonzero(self._a_pattern)):
             put(f"A{i}{j}", a_vals[:, i, j])
         for i, m in zip(*np.nonzero(self._b_pattern)):
             put(f"B{i}{m}", b_vals[:, i, m])
+            if self._split_throttle and m == 0:
+                put(f"Bbrake{i}", brake_vals[:, i])
         put("ref_x", ref_at_zero_yaw[:, 0])
         put("ref_y", ref_at_zero_yaw[:, 1])
         put("ref_dx_dyaw", dref_dyaw[:, 0])
         put("ref_dy_dyaw", dref_dyaw[:, 1])
         put("los_x", los_unit[:, 0])
         put("los_y", los_unit[:, 1])
-        put("los_offset", np.sum(los_unit * ref.target_xy, axis=1) - ref.d_safe)
+        along_target = np.sum(los_unit * ref.target_xy, axis=1)
+        put("los_offset", along_target - ref.d_safe)
+        stop_bar, stop_slope = self._stopping_distance(xs[1:, 3])
+        stop_target = self._target_stopping_distance(ref)
+        put("clearance_rhs", ref.min_gap - along_target - stop_target + stop_bar - stop_slope * xs[1:, 3])
+        put("stop_slope", stop_slope)
         put("yaw_ref", np.full(H, ref.yaw))
-        put("v_ref", np.full(H, ref.speed))
+        put("v_ref", ref.speed)
         put("yaw_bar", yaw_bar)
         self._theta.value = self._theta_value.copy()
         self._cost_constant = (cfg.yaw_weight * H * ref.yaw ** 2
-                               + cfg.steer_rate_weight * prev[1] ** 2 + cfg.throttle_rate_weight * prev[0] ** 2)
+                               + cfg.steer_rate_weight * prev[1] ** 2 + cfg.throttle_rate_weight * prev_rate[0] ** 2)
         return xs
+
+    def _accel_like(self, throttle):
+        """Throttle in drive units: brake scaled by its nominal gain (what the throttle-rate cost sees)."""
+        throttle = np.asarray(throttle, dtype=float)
+        return np.where(throttle >= 0, throttle, throttle * (self._brake_gain / self._drive_gain))
 
     def _put(self, key: str, value) -> None:
         self._theta_value[self._slices[key]] = value
@@ -405,10 +538,13 @@ class MPCController:
         cfg = self.config
         pos, yaw, v = xs[1:, 0:2], xs[1:, 2], xs[1:, 3]
         ego_heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
-        point = ref.target_xy - cfg.heading_blend * ref.d_safe * (ego_heading + ref.heading)
-        rng = np.linalg.norm(ref.target_xy - pos, axis=1) - ref.d_safe
+        point = ref.target_xy - cfg.heading_blend * ref.d_safe[:, None] * (ego_heading + ref.heading)
+        distance = np.linalg.norm(ref.target_xy - pos, axis=1)
         d_u = np.diff(np.vstack([prev, controls]), axis=0)
-        return float(cfg.position_weight * np.sum((pos - point) ** 2) + cfg.range_weight * np.sum(rng ** 2)
+        d_u[:, 0] = np.diff(self._accel_like(np.r_[prev[0], controls[:, 0]]))
+        return float(cfg.position_weight * np.sum((pos - point) ** 2) + cfg.range_weight * np.sum((distance - ref.d_safe) ** 2)
+                     + cfg.clearance_weight * np.sum(np.maximum(
+                         0.0, ref.min_gap + self._stopping_distance(v)[0] - self._target_stopping_distance(ref) - distance))
                      + cfg.yaw_weight * np.sum((yaw - ref.yaw) ** 2)
                      + cfg.velocity_weight * np.sum(np.abs(v - ref.speed))
                      + cfg.steer_rate_weight * np.sum(d_u[:, 1] ** 2) + cfg.throttle_rate_weight * np.sum(d_u[:, 0] ** 2))
