@@ -46,7 +46,8 @@ class TargetConfig:
     width_m: float = 1.9
     max_accel_mps2: float = 2.6
     max_decel_mps2: float = 9.0
-    obey_red_lights: bool = True  # the released evaluation forces them green for the target
+    # False (as the released evaluation): lights turn green for the target's approach as it nears them.
+    obey_red_lights: bool = False
     brakes: tuple[BrakeEvent, ...] = ()
 
     def __post_init__(self):
@@ -177,7 +178,8 @@ class CameraConfig:
     # (600 x 350 of 1200 x 352, i.e. half the width and 350/352 of the height)
     policy_crop_width_px: int = 0
     policy_crop_height_px: int = 0
-    draw_distance_m: float = 300.0  # far clip plane; scenery tiles beyond it are not drawn
+    draw_distance_m: float = 300.0  # radius on the ground beyond which nothing is drawn
+    detail_distance_m: float = 120.0  # poles, trunks, kerbs and markings only within this radius
     bonnet: bool = False  # draw the ego's own bonnet in its cameras
 
     def __post_init__(self):
@@ -202,6 +204,8 @@ class CameraConfig:
                              f"{self.policy_crop_height_px} must fit the {self.width_px}x{self.height_px} image")
         if self.draw_distance_m < 10:
             raise FieldError("draw_distance_m", f"must be >= 10, got {self.draw_distance_m}")
+        if self.detail_distance_m < 0:
+            raise FieldError("detail_distance_m", f"must be >= 0, got {self.detail_distance_m}")
 
     @property
     def policy_crop_px(self) -> tuple[int, int]:

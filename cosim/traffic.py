@@ -28,6 +28,8 @@ EGO_COLOR = (40, 90, 220)
 # A random route is extended when the target has this many edges left, so it never arrives.
 EXTEND_WHEN_EDGES_LEFT = 3
 MIN_RANDOM_LEG_M = 300.0
+FORCE_GREEN_WITHIN_M = 60.0
+FORCE_GREEN_HOLD_S = 5.0
 
 _live_instance: Optional["Traffic"] = None
 _component_cache: dict[tuple[str, float], frozenset[str]] = {}
@@ -84,7 +86,7 @@ class Traffic:
         self._passenger_edges: list[str] = []
         self._edge_length: dict[str, float] = {}
         self._tls_ids: tuple[str, ...] = ()
-        self._prev_target_speed = 0.0
+        self._forced_tls: dict[str, tuple[str, Optional[float]]] = {}  # tls -> (program, release time)
         self.status = TrafficStatus("running", 0.0)
         self.teleports = 0
 
@@ -189,9 +191,6 @@ class Traffic:
         ts.vehicle.add(TARGET_ID, "target_route", typeID="cosim_target", depart="now", departLane="0",
                        departPos=f"{depart_pos:.3f}", departSpeed="0")
         ts.vehicle.setColor(TARGET_ID, (*TARGET_COLOR, 255))
-        if not t.obey_red_lights:
-            # bit 3 off: ignore right of way and red lights, as the released evaluation forces green
-            ts.vehicle.setSpeedMode(TARGET_ID, 23)
         ego_center_s = 1.0 + s.ego.length_m / 2.0
         x0, y0 = ts.simulation.convert2D(self._route[0], ego_center_s, 0)
         x1, y1 = ts.simulation.convert2D(self._route[0], ego_center_s + 1.0, 0)
@@ -328,6 +327,8 @@ class Traffic:
         if self.status.state == "running":
             self._apply_brakes(now)
             self._extend_route()
+            if not self.scenario.target.obey_red_lights:
+                self._force_green_for_target(now)
         try:
             ts.simulationStep()
         except ts.FatalTraCIError as exc:
@@ -357,10 +358,35 @@ class Traffic:
             except ts.TraCIException:
                 pass
 
+    def _force_green_for_target(self, now: float) -> None:
+        """As the released evaluation does: the light ahead of the target turns green for its approach
+        (and red for every other approach) until the target, and the ego behind it, have passed."""
+        ts = self._ts
+        ahead = {}
+        for tls_id, link_index, distance, _state in ts.vehicle.getNextTLS(TARGET_ID):
+            if distance <= FORCE_GREEN_WITHIN_M:
+                ahead[tls_id] = link_index
+        for tls_id, (program, release_at) in list(self._forced_tls.items()):
+            if tls_id in ahead:
+                continue
+            if release_at is None:  # the target just passed: hold green for the ego following it
+                self._forced_tls[tls_id] = (program, now + FORCE_GREEN_HOLD_S)
+            elif now >= release_at:
+                ts.trafficlight.setProgram(tls_id, program)
+                del self._forced_tls[tls_id]
+        for tls_id, link_index in ahead.items():
+            links = ts.trafficlight.getControlledLinks(tls_id)
+            approach = links[link_index][0][0].rsplit("_", 1)[0] if links[link_index] else None
+            state = "".join("G" if lk and lk[0][0].rsplit("_", 1)[0] == approach else "r" for lk in links)
+            program = self._forced_tls.get(tls_id, (ts.trafficlight.getProgram(tls_id), None))[0]
+            self._forced_tls[tls_id] = (program, None)
+            if ts.trafficlight.getRedYellowGreenState(tls_id) != state:
+                ts.trafficlight.setRedYellowGreenState(tls_id, state)
+
     def _apply_brakes(self, now: float) -> None:
         """Scripted sudden brakes: decelerate at decel_mps2 to a stop, hold, then resume SUMO's driving."""
         ts, s = self._ts, self.scenario
-        normal_mode = 31 if s.target.obey_red_lights else 23  # 23: bit 3 off ignores red lights
+        normal_mode = 31
         for i, brake in enumerate(s.target.brakes):
             phase, until = self._brake_phase[i]
             if phase == "pending" and now >= brake.at_s:

@@ -28,7 +28,7 @@ _INSTALL_HINT = (
     "or `apt-get install libosmesa6` and set PYOPENGL_PLATFORM=osmesa"
 )
 
-_lock = threading.Lock()
+_lock = threading.RLock()
 _pyrender = None
 _platform: Optional[str] = None
 
@@ -124,12 +124,16 @@ def load_pyrender():
     with _lock:
         if _pyrender is not None:
             return _pyrender
+        # Mesa's llvmpipe rasterises with one thread per core by default; on a small machine shared
+        # with SUMO, the MPC and other episodes, one thread is faster for 128 px frames and far
+        # steadier for 1200 px ones (docs/rendering.md). Set LP_NUM_THREADS to override.
+        os.environ.setdefault("LP_NUM_THREADS", "1")
         _platform = select_platform()
         if not hasattr(np, "infty"):  # removed in numpy 2; pyrender's Mesh.bounds still uses it
             np.infty = np.inf
         try:
             import pyrender
-        except ImportError as exc:
+        except Exception as exc:  # ImportError, or PyOpenGL failing to bind its platform
             raise RenderError(f"cannot import pyrender on PYOPENGL_PLATFORM={_platform}: {exc}; "
                               f"{_INSTALL_HINT}") from exc
         _pyrender = pyrender
@@ -141,10 +145,10 @@ def platform_name() -> Optional[str]:
 
 
 class _Framebuffer:
-    __slots__ = ("fbo", "color_rb", "depth_rb")
+    __slots__ = ("fbo", "renderbuffers")
 
-    def __init__(self, fbo, color_rb, depth_rb):
-        self.fbo, self.color_rb, self.depth_rb = fbo, color_rb, depth_rb
+    def __init__(self, fbo, renderbuffers):
+        self.fbo, self.renderbuffers = fbo, renderbuffers
 
 
 _VERTEX_SHADER = """#version 330 core
@@ -152,28 +156,46 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec4 color_0;
 uniform mat4 M;
 uniform mat4 VP;
+uniform vec2 cam_xy;
+uniform float radial_far;
 flat out vec4 color;
 void main() {
-    gl_Position = VP * (M * vec4(position, 1.0));
+    vec4 world = M * vec4(position, 1.0);
+    gl_Position = VP * world;
+    // the draw distance is a radius on the ground, like the tile culling: nothing beyond it shows
+    gl_ClipDistance[0] = radial_far - length(world.xy - cam_xy);
     color = color_0;
 }
 """
 
+# Attachment 1 receives the metric z-depth directly: 1 / gl_FragCoord.w is the clip-space w,
+# i.e. the distance along the optical axis, in float32 (no 24-bit depth decoding on the CPU).
 _FRAGMENT_SHADER = """#version 330 core
 flat in vec4 color;
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;
+layout(location = 1) out float z_depth;
 void main() {
     frag_color = color;
+    z_depth = 1.0 / gl_FragCoord.w;
 }
 """
 
+_FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
+
 
 def _fast_renderer_class():
-    """A pyrender Renderer without 4x MSAA, one framebuffer per size, and a cheaper readback.
+    """A pyrender Renderer specialised for cosim's unlit, vertex-coloured, opaque scenes.
 
-    pyrender always renders into a 4-sample buffer and resolves it; on a CPU rasteriser that
-    quadruples the fragment work and blurs depth edges. Depth is converted with inf where nothing
-    was hit (pyrender writes 0 there).
+    Differences from pyrender's:
+    - no 4x MSAA (pyrender always renders 4 samples and resolves: 4x the fragment work on a CPU
+      rasteriser, and blended depth at edges); one framebuffer per image size, kept;
+    - one tiny shader for every primitive, bound once per frame (pyrender's flat shader inverts a
+      4x4 matrix per vertex and its pass sets ~15 uniforms and states per primitive);
+    - metric z-depth written by the shader into a float attachment, cleared to +inf where nothing
+      is hit (pyrender reads the 24-bit depth buffer, decodes it on the CPU and writes 0 there);
+    - the image is rendered upside down (flipped projection, clockwise front faces) so that
+      glReadPixels returns rows top first: no flip copies;
+    - uploads tracked per scene, so several sessions can share this one context.
     """
     pyrender = load_pyrender()
     from OpenGL import GL
@@ -184,31 +206,30 @@ def _fast_renderer_class():
             size = (self.viewport_width, self.viewport_height)
             fb = cache.get(size)
             if fb is None:
-                color_rb, depth_rb = GL.glGenRenderbuffers(2)
-                GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, color_rb)
-                GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, *size)
-                GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth_rb)
-                GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, *size)
+                color_rb, zdepth_rb, depth_rb = GL.glGenRenderbuffers(3)
                 fbo = GL.glGenFramebuffers(1)
                 GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, fbo)
-                GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
-                                             GL.GL_RENDERBUFFER, color_rb)
-                GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT,
-                                             GL.GL_RENDERBUFFER, depth_rb)
+                for rb, fmt, attachment in ((color_rb, GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
+                                            (zdepth_rb, GL.GL_R32F, GL.GL_COLOR_ATTACHMENT1),
+                                            (depth_rb, GL.GL_DEPTH_COMPONENT24, GL.GL_DEPTH_ATTACHMENT)):
+                    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
+                    GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, fmt, *size)
+                    GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, rb)
+                GL.glDrawBuffers(2, [GL.GL_COLOR_ATTACHMENT0, GL.GL_COLOR_ATTACHMENT1])
                 status = GL.glCheckFramebufferStatus(GL.GL_DRAW_FRAMEBUFFER)
                 if status != GL.GL_FRAMEBUFFER_COMPLETE:
                     raise RenderError(f"offscreen framebuffer {size} incomplete (status {status:#x})")
-                fb = cache[size] = _Framebuffer(fbo, color_rb, depth_rb)
-            # pyrender binds _main_fb_ms for drawing: point both names at the single-sample buffer.
+                fb = cache[size] = _Framebuffer(fbo, (color_rb, zdepth_rb, depth_rb))
+            # pyrender binds _main_fb_ms for drawing: point both names at the single-sample buffer
             self._main_fb = self._main_fb_ms = fb.fbo
-            self._main_cb = self._main_cb_ms = fb.color_rb
-            self._main_db = self._main_db_ms = fb.depth_rb
+            self._main_cb = self._main_cb_ms = fb.renderbuffers[0]
+            self._main_db = self._main_db_ms = fb.renderbuffers[2]
             self._main_fb_dims = size
 
         def _delete_main_framebuffer(self):
             for fb in self.__dict__.pop("_cosim_fbos", {}).values():
                 GL.glDeleteFramebuffers(1, [fb.fbo])
-                GL.glDeleteRenderbuffers(2, [fb.color_rb, fb.depth_rb])
+                GL.glDeleteRenderbuffers(len(fb.renderbuffers), list(fb.renderbuffers))
             self._main_fb = self._main_cb = self._main_db = None
             self._main_fb_ms = self._main_cb_ms = self._main_db_ms = None
             self._main_fb_dims = (None, None)
@@ -217,36 +238,42 @@ def _fast_renderer_class():
             width, height = self._main_fb_dims
             GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._main_fb)
             GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-            raw = GL.glReadPixels(0, 0, width, height, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT)
-            window_depth = np.frombuffer(raw, dtype=np.float32).reshape(height, width)[::-1]
-            camera = scene.main_camera_node.camera
-            near, far = float(camera.znear), float(camera.zfar)
-            # window depth d in [0, 1] -> eye-space z for a perspective projection
-            with np.errstate(divide="ignore"):
-                depth = (near * far) / (far - window_depth * (far - near))
-            depth[window_depth >= 1.0] = np.inf
-            depth = depth.astype(np.float32, copy=False)
+            depth = np.empty((height, width), np.float32)
+            GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT1)
+            GL.glReadPixels(0, 0, width, height, GL.GL_RED, GL.GL_FLOAT, depth)
             if flags & pyrender.RenderFlags.DEPTH_ONLY:
                 return depth
-            raw = GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
-            color = np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1].copy()
+            color = np.empty((height, width, 3), np.uint8)
+            GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
+            GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, color)
             return color, depth
 
         def _update_context(self, scene, flags):
             # pyrender rescans every mesh and material texture each frame (tens of ms with a
-            # thousand tiles). Our scenes only ever add untextured meshes: diff when the count changes.
+            # thousand tiles) and assumes one scene per renderer. Ours only add untextured meshes,
+            # and several sessions (scenes) share this renderer: track uploads per scene, and diff
+            # only when that scene's node count changes.
+            uploaded = self.__dict__.setdefault("_cosim_uploaded", {})
             nodes = scene.mesh_nodes
-            if len(nodes) == self.__dict__.get("_cosim_mesh_count"):
+            count, old = uploaded.get(id(scene), (-1, set()))
+            if count == len(nodes):
                 return
             meshes = {n.mesh for n in nodes}
-            for mesh in meshes - self._meshes:
+            for mesh in meshes - old:
                 for primitive in mesh.primitives:
-                    primitive._add_to_context()
-            for mesh in self._meshes - meshes:
+                    if not primitive._in_context():
+                        primitive._add_to_context()
+            for mesh in old - meshes:
                 for primitive in mesh.primitives:
                     primitive.delete()
-            self._meshes = meshes
-            self._cosim_mesh_count = len(nodes)
+            uploaded[id(scene)] = (len(nodes), meshes)
+
+        def cosim_release_scene(self, scene):
+            """Free the GL buffers of a scene's meshes (the context must be current)."""
+            _, meshes = self.__dict__.setdefault("_cosim_uploaded", {}).pop(id(scene), (0, set()))
+            for mesh in meshes:
+                for primitive in mesh.primitives:
+                    primitive.delete()
 
         def _cosim_program(self):
             program = self.__dict__.get("_cosim_program_id")
@@ -258,45 +285,58 @@ def _fast_renderer_class():
                     shaders.compileShader(_FRAGMENT_SHADER, GL.GL_FRAGMENT_SHADER),
                     validate=False)  # validation needs a bound VAO in a core profile
                 self._cosim_program_id = program
-                self._cosim_m_loc = GL.glGetUniformLocation(program, "M")
-                self._cosim_vp_loc = GL.glGetUniformLocation(program, "VP")
+                self._cosim_locations = {name: GL.glGetUniformLocation(program, name)
+                                         for name in ("M", "VP", "cam_xy", "radial_far")}
             return program
 
         def _forward_pass(self, scene, flags, seg_node_map=None):
-            # One tiny unlit program for every primitive (positions at location 0, RGBA at 1):
-            # pyrender's flat shader inverts a 4x4 matrix per vertex and its pass sets ~15
-            # uniforms and states per primitive, which dominates on a CPU rasteriser.
             self._configure_forward_pass_viewport(flags)
-            GL.glClearColor(*scene.bg_color)
-            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            GL.glClearBufferfv(GL.GL_COLOR, 0, np.asarray(scene.bg_color, np.float32))
+            GL.glClearBufferfv(GL.GL_COLOR, 1, np.array([np.inf, 0.0, 0.0, 0.0], np.float32))
+            GL.glClear(GL.GL_DEPTH_BUFFER_BIT)
             GL.glDisable(GL.GL_MULTISAMPLE)
             GL.glDisable(GL.GL_BLEND)
             GL.glEnable(GL.GL_CULL_FACE)
             GL.glCullFace(GL.GL_BACK)
+            GL.glFrontFace(GL.GL_CW)  # the flipped projection mirrors every triangle
             GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+            GL.glEnable(GL.GL_CLIP_DISTANCE0)
             V, P = self._get_camera_matrices(scene)
             program = self._cosim_program()
+            loc = self._cosim_locations
             GL.glUseProgram(program)
-            GL.glUniformMatrix4fv(self._cosim_vp_loc, 1, GL.GL_TRUE, np.ascontiguousarray(P @ V, np.float32))
-            for node in self._sorted_mesh_nodes(scene):
-                mesh = node.mesh
-                if not mesh.is_visible:
-                    continue
-                GL.glUniformMatrix4fv(self._cosim_m_loc, 1, GL.GL_TRUE,
-                                      np.ascontiguousarray(scene.get_pose(node), np.float32))
-                for primitive in mesh.primitives:
-                    if primitive.normals is not None or primitive.color_0 is None or primitive.texcoord_0 is not None:
-                        raise RenderError("cosim's renderer draws only untextured, vertex-coloured meshes "
-                                          "without normals (see render.vehicles.to_pyrender_mesh)")
-                    GL.glBindVertexArray(primitive._vaid)
-                    if primitive.indices is not None:
-                        GL.glDrawElements(primitive.mode, primitive.indices.size, GL.GL_UNSIGNED_INT,
-                                          ctypes.c_void_p(0))
-                    else:
-                        GL.glDrawArrays(primitive.mode, 0, len(primitive.positions))
-            GL.glBindVertexArray(0)
-            GL.glUseProgram(0)
-            GL.glFlush()
+            GL.glUniformMatrix4fv(loc["VP"], 1, GL.GL_TRUE, np.ascontiguousarray(_FLIP_Y @ P @ V, np.float32))
+            cam_pose = scene.get_pose(scene.main_camera_node)
+            GL.glUniform2f(loc["cam_xy"], float(cam_pose[0, 3]), float(cam_pose[1, 3]))
+            radial_far = float(self.__dict__.get("cosim_radial_far") or 1e9)
+            current_far = None
+            try:
+                for node in self._sorted_mesh_nodes(scene):
+                    mesh = node.mesh
+                    if not mesh.is_visible:
+                        continue
+                    far = 1e9 if getattr(node, "cosim_unclipped", False) else radial_far
+                    if far != current_far:
+                        GL.glUniform1f(loc["radial_far"], far)
+                        current_far = far
+                    GL.glUniformMatrix4fv(loc["M"], 1, GL.GL_TRUE,
+                                          np.ascontiguousarray(scene.get_pose(node), np.float32))
+                    for primitive in mesh.primitives:
+                        if (primitive.normals is not None or primitive.color_0 is None
+                                or primitive.texcoord_0 is not None):
+                            raise RenderError("cosim's renderer draws only untextured, vertex-coloured meshes "
+                                              "without normals (see render.vehicles.to_pyrender_mesh)")
+                        GL.glBindVertexArray(primitive._vaid)
+                        if primitive.indices is not None:
+                            GL.glDrawElements(primitive.mode, primitive.indices.size, GL.GL_UNSIGNED_INT,
+                                              ctypes.c_void_p(0))
+                        else:
+                            GL.glDrawArrays(primitive.mode, 0, len(primitive.positions))
+            finally:
+                GL.glBindVertexArray(0)
+                GL.glUseProgram(0)
+                GL.glDisable(GL.GL_CLIP_DISTANCE0)
+                GL.glFrontFace(GL.GL_CCW)
             return self._read_main_framebuffer(scene, flags)
 
         def _sorted_mesh_nodes(self, scene):
@@ -310,17 +350,42 @@ def _fast_renderer_class():
     return FastRenderer
 
 
-def create_renderer(width_px: int, height_px: int):
-    """An OffscreenRenderer using FastRenderer; raises RenderError with the fix if GL fails."""
+_shared_renderer = None
+
+
+def shared_renderer(width_px: int, height_px: int):
+    """The process's one OffscreenRenderer (one OpenGL context), created on first use.
+
+    pyrender binds meshes to the context that uploaded them, and deleting an EGL renderer
+    terminates the EGL display under every other context of the process; so every session draws
+    with this one renderer (its own scene, its own uploads) and it lives until the process exits.
+    Raises RenderError naming the fix when no context can be created.
+    """
+    global _shared_renderer
+    with _lock:
+        if _shared_renderer is not None:
+            return _shared_renderer
     pyrender = load_pyrender()
+    with _lock:
+        if _shared_renderer is None:
+            try:
+                renderer = pyrender.OffscreenRenderer(width_px, height_px)
+            except Exception as exc:  # PyOpenGL/EGL raise many unrelated types
+                raise RenderError(
+                    f"cannot create an OpenGL context on PYOPENGL_PLATFORM={_platform}: "
+                    f"{type(exc).__name__}: {exc}; {_INSTALL_HINT}") from exc
+            renderer._renderer.__class__ = _fast_renderer_class()
+            _shared_renderer = renderer
+        return _shared_renderer
+
+
+def release_scene(renderer, scene) -> None:
+    """Free a scene's meshes from the shared context (a closed session's)."""
+    renderer._platform.make_current()
     try:
-        renderer = pyrender.OffscreenRenderer(width_px, height_px)
-    except Exception as exc:  # PyOpenGL/EGL raise many unrelated types
-        raise RenderError(
-            f"cannot create an OpenGL context on PYOPENGL_PLATFORM={_platform}: "
-            f"{type(exc).__name__}: {exc}; {_INSTALL_HINT}") from exc
-    renderer._renderer.__class__ = _fast_renderer_class()
-    return renderer
+        renderer._renderer.cosim_release_scene(scene)
+    finally:
+        renderer._platform.make_uncurrent()
 
 
 def gl_info(renderer) -> dict:

@@ -13,8 +13,12 @@ from .frame import Frame
 DEPTH_COLORMAP_RANGE_M = (0.0, 80.0)  # turbo colour map from near (blue) to 80 m (red); inf is black
 
 
-def depth_colormap(depth: np.ndarray, range_m: tuple[float, float] = DEPTH_COLORMAP_RANGE_M) -> np.ndarray:
-    """(H, W) metres -> (H, W, 3) RGB uint8; farther than the range saturates, inf (no hit) is black."""
+def depth_colormap(depth: np.ndarray, range_m: tuple[float, float] = DEPTH_COLORMAP_RANGE_M,
+                   label: bool = True) -> np.ndarray:
+    """(H, W) metres -> (H, W, 3) RGB uint8 (turbo); beyond the range saturates, inf (no hit) is black.
+
+    With `label`, images at least 240 x 40 px get the range written in their bottom-left corner.
+    """
     import cv2
 
     lo, hi = range_m
@@ -22,6 +26,11 @@ def depth_colormap(depth: np.ndarray, range_m: tuple[float, float] = DEPTH_COLOR
     scaled = np.clip((np.where(finite, depth, hi) - lo) / (hi - lo), 0.0, 1.0)
     bgr = cv2.applyColorMap((scaled * 255).astype(np.uint8), cv2.COLORMAP_TURBO)
     bgr[~finite] = 0
+    if label and depth.shape[1] >= 240 and depth.shape[0] >= 40:  # the range, written on the image
+        text = f"z-depth {lo:g}-{hi:g} m, black: no hit"
+        cv2.putText(bgr, text, (6, depth.shape[0] - 8), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (0, 0, 0), 3, cv2.LINE_AA)
+        cv2.putText(bgr, text, (6, depth.shape[0] - 8), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (255, 255, 255), 1,
+                    cv2.LINE_AA)
     return bgr[..., ::-1].copy()
 
 

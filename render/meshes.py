@@ -116,8 +116,11 @@ def flat_polygon(polygon, z: float, albedo) -> MeshData:
     return _soup(tri3, albedo, lit=False)
 
 
-def ring_walls(polygon, z_bottom: float, z_top: float, albedo) -> MeshData:
-    """Vertical walls along every ring of a polygon, facing outward from the polygon's interior."""
+def ring_walls(polygon, z_bottom: float, z_top: float, albedo, only_near=None, near_m: float = 0.05) -> MeshData:
+    """Vertical walls along every ring of a polygon, facing outward from the polygon's interior.
+
+    With `only_near` (a shapely geometry), only segments whose midpoint lies within `near_m` of it.
+    """
     import shapely
 
     if polygon is None or polygon.is_empty:
@@ -135,6 +138,8 @@ def ring_walls(polygon, z_bottom: float, z_top: float, albedo) -> MeshData:
                 continue
             a, b = xy[:-1], xy[1:]
             keep = np.linalg.norm(b - a, axis=1) > 1e-6
+            if only_near is not None and keep.any():
+                keep &= shapely.dwithin(only_near, shapely.points(0.5 * (a + b)), near_m)
             a, b = a[keep], b[keep]
             lo_a = np.column_stack([a, np.full(len(a), z_bottom)])
             lo_b = np.column_stack([b, np.full(len(b), z_bottom)])
@@ -211,10 +216,11 @@ _BOX_FACES = np.array([
     [0, 1, 5], [0, 5, 4],  # -y
 ])
 _BOX_FACES_NO_BOTTOM = np.delete(_BOX_FACES, [2, 3], axis=0)
+_BOX_SIDES = np.delete(_BOX_FACES, [0, 1, 2, 3], axis=0)
 
 
 def boxes(centres_xy: np.ndarray, z_bottom: np.ndarray, sizes: np.ndarray, yaws: np.ndarray,
-          albedo: np.ndarray, bottom: bool = False) -> MeshData:
+          albedo: np.ndarray, bottom: bool = False, top: bool = True) -> MeshData:
     """Many boxes at once: footprint centres (N, 2), bottoms (N,), sizes (N, 3) = (along yaw, across, up)."""
     centres_xy = np.asarray(centres_xy, float).reshape(-1, 2)
     n = len(centres_xy)
@@ -229,14 +235,14 @@ def boxes(centres_xy: np.ndarray, z_bottom: np.ndarray, sizes: np.ndarray, yaws:
     world[..., 0] = c * local[..., 0] - s * local[..., 1] + centres_xy[:, :1]
     world[..., 1] = s * local[..., 0] + c * local[..., 1] + centres_xy[:, 1:2]
     world[..., 2] = local[..., 2] + z_bottom[:, None]
-    faces = _BOX_FACES if bottom else _BOX_FACES_NO_BOTTOM
+    faces = _BOX_FACES if bottom else (_BOX_FACES_NO_BOTTOM if top else _BOX_SIDES)
     tris = world[:, faces]  # (N, F, 3, 3)
     albedo = np.broadcast_to(np.asarray(albedo, float).reshape(-1, 3), (n, 3))
     return _soup(tris.reshape(-1, 3, 3), np.repeat(albedo, len(faces), axis=0))
 
 
 def bipyramids(centres_xy: np.ndarray, z_bottom: np.ndarray, radius: np.ndarray, height: np.ndarray,
-               albedo: np.ndarray, sides: int = 6, waist: float = 0.4) -> MeshData:
+               albedo: np.ndarray, sides: int = 5, waist: float = 0.4) -> MeshData:
     """Low-poly tree crowns: an n-sided bipyramid, widest at `waist` of its height."""
     centres_xy = np.asarray(centres_xy, float).reshape(-1, 2)
     n = len(centres_xy)
@@ -303,32 +309,33 @@ def car_meshes(length_m: float, width_m: float, height_m: float, color: tuple[in
     It fills its length x width x height box closely (sloped glass cabin nearly as long as the car),
     so the box's projection is a tight outline of the car's pixels.
     """
-    L, W, H = float(length_m), float(width_m), float(height_m)
-    wheel_r = min(0.34, 0.22 * H + 0.02)
+    L, W, H = float(length_m), float(width_m), max(float(height_m), 0.6)
+    wheel_r = min(0.34, 0.22 * H + 0.02, 0.15 * L)  # wheels stay inside the box even for odd sizes
     body_bottom = 0.08  # a low skirt: the box outline stays a tight fit from behind
     body_top = max(body_bottom + 0.3, 0.55 * H)
     body = np.asarray(color, float)
     glass = np.array([38.0, 46.0, 58.0])
     dark = np.array([22.0, 22.0, 22.0])
-    cabin = np.array([[-0.49 * L, body_top], [0.46 * L, body_top], [0.2 * L, H], [-0.45 * L, H]])
+    cabin = np.array([[-0.49 * L, body_top], [0.47 * L, body_top], [0.26 * L, H], [-0.47 * L, H]])
     parts = [
-        boxes([[0.0, 0.0]], body_bottom, [[L, W, body_top - body_bottom]], 0.0, body),
-        prism_xz(cabin, 0.48 * W, glass, top_albedo=body),
+        boxes([[0.0, 0.0]], body_bottom, [[L - 0.04, W, body_top - body_bottom]], 0.0, body),
+        prism_xz(cabin, 0.49 * W, glass, top_albedo=body),
     ]
     wx, wy = 0.34 * L, 0.5 * W - 0.13
     wheel_pos = np.array([[wx, wy], [wx, -wy], [-wx, wy], [-wx, -wy]])
     parts.append(boxes(wheel_pos, 0.0, np.tile([2 * wheel_r, 0.26, 2 * wheel_r], (4, 1)), 0.0, dark))
     light_h = 0.16
     light_z = body_top - 0.08 - light_h
-    light_pos = np.array([[-L / 2 - 0.005, 0.33 * W], [-L / 2 - 0.005, -0.33 * W]])
     light_size = np.tile([0.02, 0.22 * W, light_h], (2, 1))
-    parts.append(_soup(boxes(light_pos, light_z, light_size, 0.0, [0, 0, 0]).positions.reshape(-1, 3, 3),
+    # lights stand 1 cm proud of a body 4 cm shorter than the car; brake lights reach the box's
+    # rear face exactly and cover the dim ones when shown: nothing leaves the L x W x H box
+    rear = np.array([[-L / 2 + 0.02, 0.33 * W], [-L / 2 + 0.02, -0.33 * W]])
+    front = np.array([[L / 2 - 0.02, 0.33 * W], [L / 2 - 0.02, -0.33 * W]])
+    parts.append(_soup(boxes(rear, light_z, light_size, 0.0, [0, 0, 0]).positions.reshape(-1, 3, 3),
                        [110.0, 20.0, 20.0], lit=False))
-    head_pos = np.array([[L / 2 + 0.005, 0.33 * W], [L / 2 + 0.005, -0.33 * W]])
-    parts.append(_soup(boxes(head_pos, light_z, light_size, 0.0, [0, 0, 0]).positions.reshape(-1, 3, 3),
+    parts.append(_soup(boxes(front, light_z, light_size, 0.0, [0, 0, 0]).positions.reshape(-1, 3, 3),
                        [235.0, 235.0, 210.0], lit=False))
-    # brake lights: slightly larger and 2 cm behind the dim ones, so they cover them when shown
-    bright_pos = light_pos - np.array([0.02, 0.0])
+    bright_pos = rear - np.array([0.01, 0.0])
     bright = _soup(boxes(bright_pos, light_z - 0.02, light_size * [1, 1.1, 1.25], 0.0, [0, 0, 0])
                    .positions.reshape(-1, 3, 3), BRAKE_LIGHT, lit=False)
     return CarMeshes(MeshData.merge(parts), bright)

@@ -1,18 +1,20 @@
 """Static scenery of a SUMO network as tiled triangle soups, built once and cached on disk.
 
 What is built (heights above the road surface, z = 0 is asphalt):
-- ground: grass in 10 m cells of slightly varying shade (z = -0.06) so that motion shows;
+- ground: grass in 20 m cells of slightly varying shade (z = -0.06) so that motion shows;
 - road: the drivable area (passenger lanes and junctions, unioned) at z = 0;
 - pavement: a 2 m band around the drivable area plus the network's sidewalk/bike lanes, raised
   to z = 0.12 with kerb walls;
 - markings: `RoadMap.markings` as 0.15 m flat quads at z = 0.02 (dashed: 3 m on, 6 m off), stop
   lines at signalised lanes;
 - roadside objects from a numpy Generator seeded by the scenario seed: street lights on the
-  pavement, trees 4-8 m from the road, buildings 9 m or more back; none ever on the drivable area.
+  pavement, trees 4.5-20 m from the road, buildings 9 m or more back; none on the drivable area.
 
 Everything is split into square tiles (TILE_SIZE_M) so the session can draw only the tiles in the
-camera frustum. The result is cached under `$COSIM_CACHE_DIR` or `~/.cache/cosim/scenes`, keyed
-by the SHA-256 of the .net.xml bytes, SCENE_VERSION, the seed and the tile size.
+camera frustum; each tile keeps its thin detail (poles, trunks, kerbs, markings) in a second mesh
+that is drawn only near the camera. The result is cached under `$COSIM_CACHE_DIR/scenes` or
+`~/.cache/cosim/scenes`, keyed by the SHA-256 of the .net.xml bytes, SCENE_VERSION, the seed and
+the tile size.
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ from cosim.errors import NetworkError
 
 from .meshes import MeshData, bipyramids, boxes, flat_polygon, offset_sides, polyline_pieces, ring_walls, strip
 
-SCENE_VERSION = 4
+SCENE_VERSION = 6
 TILE_SIZE_M = 100.0
 GROUND_MARGIN_M = 300.0
 GROUND_CELL_M = 20.0
@@ -61,10 +63,29 @@ DASH_OFF_M = 6.0
 
 @dataclass(frozen=True, eq=False)
 class Tile:
+    """One square of scenery. `detail` (poles, trunks, kerbs, markings) is drawn only near the camera."""
+
     key: tuple[int, int]
     mesh: MeshData
-    lo: np.ndarray  # (3,) axis-aligned bounds of the tile's vertices
+    lo: np.ndarray  # (3,) axis-aligned bounds of both meshes' vertices
     hi: np.ndarray
+    detail: MeshData = MeshData.empty()
+
+    @property
+    def n_triangles(self) -> int:
+        return self.mesh.n_triangles + self.detail.n_triangles
+
+
+def _pack(meshes: list[MeshData]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    counts = np.array([len(m.positions) for m in meshes], dtype=np.int64)
+    positions = np.concatenate([m.positions for m in meshes]) if meshes else np.zeros((0, 3), np.float32)
+    colors = np.concatenate([m.colors for m in meshes]) if meshes else np.zeros((0, 4), np.uint8)
+    return counts, positions, colors
+
+
+def _unpack(counts: np.ndarray, positions: np.ndarray, colors: np.ndarray) -> list[MeshData]:
+    ends = np.cumsum(counts)
+    return [MeshData(positions[a:b], colors[a:b]) for a, b in zip(ends - counts, ends)]
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,7 +98,7 @@ class SceneGeometry:
 
     @property
     def n_triangles(self) -> int:
-        return sum(t.mesh.n_triangles for t in self.tiles)
+        return sum(t.n_triangles for t in self.tiles)
 
     @staticmethod
     def empty(bounds=(0.0, 0.0, 0.0, 0.0)) -> "SceneGeometry":
@@ -88,17 +109,15 @@ class SceneGeometry:
         """Write atomically: a temp file in the same folder, then rename."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        counts = np.array([len(t.mesh.positions) for t in self.tiles], dtype=np.int64)
+        counts, positions, colors = _pack([t.mesh for t in self.tiles])
+        d_counts, d_positions, d_colors = _pack([t.detail for t in self.tiles])
         arrays = dict(
             version=np.array(SCENE_VERSION),
             keys=np.array([t.key for t in self.tiles], dtype=np.int64).reshape(-1, 2),
-            counts=counts,
             lo=np.array([t.lo for t in self.tiles], dtype=np.float64).reshape(-1, 3),
             hi=np.array([t.hi for t in self.tiles], dtype=np.float64).reshape(-1, 3),
-            positions=(np.concatenate([t.mesh.positions for t in self.tiles]) if self.tiles
-                       else np.zeros((0, 3), np.float32)),
-            colors=(np.concatenate([t.mesh.colors for t in self.tiles]) if self.tiles
-                    else np.zeros((0, 4), np.uint8)),
+            counts=counts, positions=positions, colors=colors,
+            detail_counts=d_counts, detail_positions=d_positions, detail_colors=d_colors,
             bounds=np.array(self.bounds, dtype=np.float64),
             sha=np.array(self.net_sha256),
             seed=np.array(self.seed),
@@ -118,12 +137,10 @@ class SceneGeometry:
         with np.load(path, allow_pickle=False) as data:
             if int(data["version"]) != SCENE_VERSION:
                 raise ValueError(f"scene cache version {int(data['version'])} != {SCENE_VERSION}")
-            ends = np.cumsum(data["counts"])
-            starts = ends - data["counts"]
-            positions, colors = data["positions"], data["colors"]
-            tiles = tuple(
-                Tile((int(k[0]), int(k[1])), MeshData(positions[a:b], colors[a:b]), lo, hi)
-                for k, a, b, lo, hi in zip(data["keys"], starts, ends, data["lo"], data["hi"]))
+            meshes = _unpack(data["counts"], data["positions"], data["colors"])
+            details = _unpack(data["detail_counts"], data["detail_positions"], data["detail_colors"])
+            tiles = tuple(Tile((int(k[0]), int(k[1])), m, lo, hi, d)
+                          for k, m, d, lo, hi in zip(data["keys"], meshes, details, data["lo"], data["hi"]))
             return SceneGeometry(tiles, tuple(float(v) for v in data["bounds"]), str(data["sha"]),
                                  int(data["seed"]), float(data["tile_size"]))
 
@@ -187,10 +204,13 @@ def build_scene_geometry(net_path: Path, seed: int, tile_size_m: float = TILE_SI
     pavement = _polygons_only(pavement)
 
     flat_layers = [(drivable, Z_ROAD, ASPHALT), (pavement, Z_PAVEMENT, PAVEMENT)]
-    pieces: list[MeshData] = []  # meshes assigned to tiles by triangle centroid
-    pieces.append(ring_walls(pavement, Z_GROUND, Z_PAVEMENT, KERB))
-    pieces.append(_markings_mesh(roadmap))
-    pieces.extend(_roadside_objects(roadmap, rng))
+    # assigned to tiles by triangle centroid; `detail` is what a distant camera can skip
+    base_objects, detail_objects = _roadside_objects(roadmap, rng)
+    detail = [
+        # kerbs only where the pavement meets the road; its grass side is a step too low to matter
+        ring_walls(pavement, Z_ROAD, Z_PAVEMENT, KERB, only_near=drivable),
+        _markings_mesh(roadmap),
+    ] + detail_objects
 
     gx0, gy0 = x0 - GROUND_MARGIN_M, y0 - GROUND_MARGIN_M
     gx1, gy1 = x1 + GROUND_MARGIN_M, y1 + GROUND_MARGIN_M
@@ -210,31 +230,36 @@ def build_scene_geometry(net_path: Path, seed: int, tile_size_m: float = TILE_SI
             if not part.is_empty:
                 per_tile[keys[i]].append(flat_polygon(part, z, colour))
 
-    pieces.append(_ground_cells((gx0, gy0, gx1, gy1), rng))
-    merged = MeshData.merge(pieces)
-    if merged.n_triangles:
-        centroids = merged.positions.reshape(-1, 3, 3).mean(axis=1)
-        tx = np.floor(centroids[:, 0] / tile_size_m).astype(np.int64)
-        ty = np.floor(centroids[:, 1] / tile_size_m).astype(np.int64)
-        tx, ty = np.clip(tx, ix0, ix1 - 1), np.clip(ty, iy0, iy1 - 1)
-        flat_index = (tx - ix0) * (iy1 - iy0) + (ty - iy0)
-        order = np.argsort(flat_index, kind="stable")
-        vertex_order = (order[:, None] * 3 + np.arange(3)).ravel()
-        positions, colors = merged.positions[vertex_order], merged.colors[vertex_order]
-        boundaries = np.searchsorted(flat_index[order], np.arange(len(keys) + 1))
-        for i, key in enumerate(keys):
-            a, b = 3 * boundaries[i], 3 * boundaries[i + 1]
-            if b > a:
-                per_tile[key].append(MeshData(positions[a:b], colors[a:b]))
-
+    grid = (ix0, iy0, ix1, iy1, tile_size_m)
+    base_split = _split_by_tile(MeshData.merge(base_objects + [_ground_cells((gx0, gy0, gx1, gy1), rng)]), grid)
+    detail_split = _split_by_tile(MeshData.merge(detail), grid)
     tiles = []
-    for key in keys:
-        mesh = MeshData.merge(per_tile[key])
-        if mesh.n_triangles == 0:
+    for i, key in enumerate(keys):
+        mesh = MeshData.merge(per_tile[key] + [base_split.get(i)])
+        extra = detail_split.get(i) or MeshData.empty()
+        if mesh.n_triangles + extra.n_triangles == 0:
             continue
-        tiles.append(Tile(key, mesh, mesh.positions.min(axis=0).astype(float),
-                          mesh.positions.max(axis=0).astype(float)))
+        both = np.concatenate([mesh.positions, extra.positions])
+        tiles.append(Tile(key, mesh, both.min(axis=0).astype(float), both.max(axis=0).astype(float), extra))
     return SceneGeometry(tuple(tiles), (x0, y0, x1, y1), file_sha256(Path(net_path)), int(seed), tile_size_m)
+
+
+def _split_by_tile(merged: MeshData, grid) -> dict[int, MeshData]:
+    """Triangles grouped by the tile holding their centroid: {flat tile index: mesh}."""
+    ix0, iy0, ix1, iy1, size = grid
+    if merged.n_triangles == 0:
+        return {}
+    centroids = merged.positions.reshape(-1, 3, 3).mean(axis=1)
+    tx = np.clip(np.floor(centroids[:, 0] / size).astype(np.int64), ix0, ix1 - 1)
+    ty = np.clip(np.floor(centroids[:, 1] / size).astype(np.int64), iy0, iy1 - 1)
+    flat_index = (tx - ix0) * (iy1 - iy0) + (ty - iy0)
+    order = np.argsort(flat_index, kind="stable")
+    vertex_order = (order[:, None] * 3 + np.arange(3)).ravel()
+    positions, colors = merged.positions[vertex_order], merged.colors[vertex_order]
+    sorted_index = flat_index[order]
+    starts = np.flatnonzero(np.r_[True, sorted_index[1:] != sorted_index[:-1]])
+    ends = np.r_[starts[1:], len(sorted_index)]
+    return {int(sorted_index[a]): MeshData(positions[3 * a:3 * b], colors[3 * a:3 * b]) for a, b in zip(starts, ends)}
 
 
 def _polygons_only(geom):
@@ -377,12 +402,14 @@ def _oriented_boundary(geom):
     return shapely.orient_polygons(geom).boundary
 
 
-def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
+def _roadside_objects(roadmap, rng: np.random.Generator) -> tuple[list[MeshData], list[MeshData]]:
+    """(buildings and tree crowns, poles and trunks): the second list is thin detail."""
     import shapely
 
     drivable = roadmap.drivable
     occupancy = _Occupancy()
     meshes: list[MeshData] = []
+    detail: list[MeshData] = []
 
     # street lights on the pavement band, arm reaching over the road
     points, tangents = _sample_along(_oriented_boundary(drivable.buffer(1.0, quad_segs=4)), (28.0, 40.0), rng)
@@ -393,8 +420,8 @@ def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
         inward = np.column_stack([-tangents[:, 1], tangents[:, 0]])  # left of travel = toward the road
         yaw = np.arctan2(inward[:, 1], inward[:, 0])
         n = len(points)
-        meshes.append(boxes(points, Z_PAVEMENT, np.tile([0.18, 0.18, 7.0], (n, 1)), yaw, POLE))
-        meshes.append(boxes(points + 0.8 * inward, 6.9, np.tile([1.6, 0.14, 0.12], (n, 1)), yaw, POLE))
+        detail.append(boxes(points, Z_PAVEMENT, np.tile([0.18, 0.18, 7.0], (n, 1)), yaw, POLE))
+        detail.append(boxes(points + 0.8 * inward, 6.9, np.tile([1.6, 0.14, 0.12], (n, 1)), yaw, POLE))
         for x, y in points:
             occupancy.add_circle(x, y, 0.5)
 
@@ -449,10 +476,11 @@ def _roadside_objects(roadmap, rng: np.random.Generator) -> list[MeshData]:
         if chosen:
             c = np.array(chosen)
             k = len(c)
-            meshes.append(boxes(points[c], Z_GROUND, np.column_stack([np.full(k, 0.35), np.full(k, 0.35),
-                                                                       trunk_h[c] + 0.5]), 0.0, TRUNK))
+            detail.append(boxes(points[c], Z_GROUND, np.column_stack([np.full(k, 0.35), np.full(k, 0.35),
+                                                                       trunk_h[c] + 0.5]), 0.0, TRUNK,
+                                top=False))  # the crown hides the top
             meshes.append(bipyramids(points[c], trunk_h[c], crown_r[c], crown_h[c], crown_colour[c]))
-    return meshes
+    return meshes, detail
 
 
 def _rect(centre, yaw, length, width) -> np.ndarray:

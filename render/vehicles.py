@@ -50,6 +50,7 @@ class _Slot:
     body: object  # pyrender Node
     lights: object  # pyrender Node, bright rear lights
     radius_m: float
+    triangles: tuple[int, int]  # (body, brake lights)
     vehicle_id: Optional[str] = None
 
 
@@ -84,7 +85,7 @@ class VehiclePool:
                 slot = None
             if slot is None:
                 stack = self.free.get(key)
-                slot = stack.pop() if stack else self._new_slot(key)
+                slot = stack.pop() if stack else self.new_slot(key)
                 slot.vehicle_id = v.id
                 self.slots[v.id] = slot
             pose = vehicle_pose(v)
@@ -93,11 +94,13 @@ class VehiclePool:
             placed.append((slot, v))
         return placed
 
-    def _new_slot(self, key) -> _Slot:
+    def new_slot(self, key) -> _Slot:
+        """Two nodes (body, brake lights) for a car of this look: (length, width, height, colour)."""
         length, width, height, colour = key
         meshes = car_meshes(length, width, height, colour)
         body = self.scene.add(to_pyrender_mesh(self.pyrender, meshes.body))
         lights = self.scene.add(to_pyrender_mesh(self.pyrender, meshes.brake_lights))
+        body.mesh.is_visible = lights.mesh.is_visible = False
         self.created += 1
         radius = 0.5 * math.hypot(length, width) + 0.1
-        return _Slot(key, body, lights, radius)
+        return _Slot(key, body, lights, radius, (meshes.body.n_triangles, meshes.brake_lights.n_triangles))

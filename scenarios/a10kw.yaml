@@ -7,7 +7,7 @@ step_s: 0.1
 target:
   route: random              # or a list of edge ids (via-points)
   speed_factor: 0.6          # 40 % below the speed limit, as released
-  obey_red_lights: true
+  obey_red_lights: false     # as released: lights turn green for the target as it approaches
   brakes: []                 # e.g. [{at_s: 40, decel_mps2: 8, hold_s: 2}]
 traffic:
   vehicles_per_hour: 0

@@ -21,7 +21,7 @@ REPO = Path(__file__).resolve().parents[1]
 SMOKE = REPO / "suites" / "smoke.yaml"
 ROUNDABOUT = str(REPO / "scenarios" / "roundabout.yaml")
 # Columns that legitimately differ between runs of the same episode: wall-clock timings and bookkeeping.
-NON_DETERMINISTIC = ("wall_s", "wall_time_s", "attempt")
+NON_DETERMINISTIC = ("wall_s", "cpu_s", "wall_time_s", "attempt")
 
 
 def comparable(table: pd.DataFrame) -> pd.DataFrame:
@@ -29,16 +29,19 @@ def comparable(table: pd.DataFrame) -> pd.DataFrame:
             .sort_values("episode_id").reset_index(drop=True))
 
 
-def children_of(pid: int) -> list[int]:
-    out = []
+def descendants_of(pid: int) -> set[int]:
+    """Children, grandchildren, ... (workers are forked from the batch's fork server, a child)."""
+    parent_of = {}
     for stat in Path("/proc").glob("[0-9]*/stat"):
         try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:
+            parent_of[int(stat.parent.name)] = int(stat.read_text().rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
             continue
-        if int(fields[1]) == pid:
-            out.append(int(stat.parent.name))
-    return out
+    found, frontier = set(), {pid}
+    while frontier:
+        frontier = {child for child, parent in parent_of.items() if parent in frontier} - found
+        found |= frontier
+    return found
 
 
 def alive(pid: int) -> bool:
@@ -194,7 +197,7 @@ def test_suite_runs_in_worker_processes_and_writes_table_and_report(smoke_one_wo
     md = result.report_md.read_text()
     html = result.report_html.read_text()
     assert "## By network" in md and "## By controller" in md and "## By perturbation_level" in md
-    assert "| roundabout | 4 |" in md and "| mpc | 4 |" in md
+    assert "| roundabout | 4 / 4 |" in md and "| mpc | 4 / 4 |" in md
     for name in ("rc_vs_perturbation.png", "speed_difference_by_range.png"):
         png = result.out_dir / "figures" / name
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -236,6 +239,7 @@ timeout_s: 8
     assert sorted(p.name for p in (out / "episodes").iterdir()) == [table.loc["fine", "episode_id"]]
     report = (out / "report.md").read_text()
     assert "## Failures" in report and "SIGSEGV" in report and "timeout" in report
+    assert "| roundabout | 1 / 4 |" in report  # failures count in the aggregates, metrics over the ok one
 
 
 def test_kill_9_then_resume_loses_nothing_and_runs_each_episode_once(tmp_path, smoke_one_worker):
@@ -249,13 +253,13 @@ def test_kill_9_then_resume_loses_nothing_and_runs_each_episode_once(tmp_path, s
         while not list((out / "results").glob("*.json")):
             assert proc.poll() is None, proc.stderr.read().decode()
             assert time.monotonic() < deadline, "no episode finished in 120 s"
-            workers.update(children_of(proc.pid))
+            workers.update(descendants_of(proc.pid))
             time.sleep(0.05)
-        workers.update(children_of(proc.pid))
+        workers.update(descendants_of(proc.pid))
         os.kill(proc.pid, signal.SIGKILL)
     finally:
         proc.wait(timeout=30)
-    assert workers, "the batch had no worker processes"
+    assert len(workers) >= 3, f"expected a fork server and two workers, saw {workers}"
     t0 = time.monotonic()
     while any(alive(pid) for pid in workers) and time.monotonic() - t0 < 15:
         time.sleep(0.1)
@@ -296,3 +300,17 @@ def test_ray_backend_gives_the_same_metrics_as_local(tmp_path, smoke_one_worker)
     records = [json.loads((result.out_dir / "results" / f"{i}.json").read_text()) for i in table["episode_id"]]
     assert {r["backend"] for r in records} == {"ray"}
     pd.testing.assert_frame_equal(comparable(table), comparable(smoke_one_worker[1]), check_exact=True)
+
+
+def test_a_second_batch_on_the_same_folder_is_refused(tmp_path):
+    import fcntl
+
+    from cosim.errors import UserError
+
+    out = tmp_path / "out"
+    out.mkdir()
+    with open(out / ".lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        with pytest.raises(UserError, match="another cosim batch is running"):
+            run_suite(load_suite(SMOKE), out, workers=1)
+    assert not list((out / "results").glob("*.json")) and not (out / "suite.yaml").exists()

@@ -33,7 +33,8 @@ class BatchResult:
     n_skipped: int  # finished in an earlier run with the same configuration
     n_run: int
     n_failed: int  # of all episodes, after this run
-    wall_s: float
+    wall_s: float  # the whole call, table and report included
+    episodes_wall_s: float  # from starting the workers to the last outcome
     table_csv: Path
     table_parquet: Path
     report_md: Path
@@ -64,8 +65,17 @@ def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int =
     episodes_dir, results_dir = out / "episodes", out / "results"
     episodes_dir.mkdir(parents=True, exist_ok=True)
     results_dir.mkdir(parents=True, exist_ok=True)
-    _write_text(out / "suite.yaml", yaml.safe_dump(suite.raw, sort_keys=False))
+    lock = _lock(out)
+    try:
+        return _run_locked(suite, out, workers, backend, ray_address, progress)
+    finally:
+        lock.close()
 
+
+def _run_locked(suite: Suite, out: Path, workers: int, backend: str, ray_address: Optional[str],
+                progress: bool) -> BatchResult:
+    episodes_dir, results_dir = out / "episodes", out / "results"
+    _write_text(out / "suite.yaml", yaml.safe_dump(suite.raw, sort_keys=False))
     records = read_records(results_dir)
     todo = [spec for spec in suite.episodes if not is_finished(records.get(spec.episode_id), spec, episodes_dir)]
     by_id = {spec.episode_id: spec for spec in todo}
@@ -90,6 +100,7 @@ def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int =
         bar.set_postfix(failed=failed_now, refresh=False)
         bar.update(1)
 
+    episodes_wall_s = 0.0
     try:
         if backend == "local":
             from .local_pool import run_local
@@ -99,6 +110,7 @@ def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int =
             from .ray_backend import run_ray
 
             run_ray(tasks, on_outcome, workers, suite.recycle_after, suite.timeout_s, ray_address)
+        episodes_wall_s = time.monotonic() - start
     finally:
         bar.close()
         wall_s = time.monotonic() - start
@@ -109,7 +121,8 @@ def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int =
     csv_path, parquet_path, md_path, html_path = paths
     records = read_records(results_dir)
     n_failed = sum(1 for spec in suite.episodes if (records.get(spec.episode_id) or {}).get("batch_status") != OK)
-    return BatchResult(out, len(suite.episodes), n_skipped, len(tasks), n_failed, round(wall_s, 3),
+    return BatchResult(out, len(suite.episodes), n_skipped, len(tasks), n_failed,
+                       round(time.monotonic() - start, 3), round(episodes_wall_s, 3),
                        csv_path, parquet_path, md_path, html_path)
 
 
@@ -122,6 +135,19 @@ def finalize(suite: Suite, out_dir: Path, run_info: Optional[dict] = None):
     csv_path, parquet_path = write_table(table, out_dir)
     report = write_report(suite, table, records, out_dir, run_info)
     return csv_path, parquet_path, report.markdown, report.html
+
+
+def _lock(out: Path):
+    """One batch per output folder at a time; the kernel drops the lock if the batch dies (kill -9)."""
+    import fcntl
+
+    handle = open(out / ".lock", "w")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        handle.close()
+        raise UserError(f"{out}: another cosim batch is running on this output folder") from None
+    return handle
 
 
 def _progress(total: int, initial: int, name: str, enabled: bool):

@@ -1,4 +1,9 @@
-"""The local backend: N spawned worker processes, one episode at a time each.
+"""The local backend: N worker processes, one episode at a time each.
+
+Workers are forked from a fork server (multiprocessing 'forkserver': a fresh process that has imported
+libsumo, cvxpy and the rest once, but never run a simulation), so a new or recycled worker starts in
+milliseconds with pristine module state; never forked from the driver, which may have run libsumo.
+Where there is no fork server, 'spawn'.
 
 Not concurrent.futures: when one of its workers dies the whole pool breaks and the other in-flight
 episodes fail with it. Here each worker has its own pipe, so a crash or a timeout is charged to exactly
@@ -48,7 +53,7 @@ def run_local(tasks: Iterable[EpisodeTask], on_outcome: OnOutcome, workers: int,
     queue = deque(tasks)
     if not queue:
         return
-    ctx = multiprocessing.get_context("spawn")  # never fork: the driver may have imported libsumo
+    ctx = worker_context()
     slots = [_Slot() for _ in range(min(workers, len(queue)))]
     try:
         for slot in slots:  # start all at once: their imports overlap
@@ -75,6 +80,14 @@ def run_local(tasks: Iterable[EpisodeTask], on_outcome: OnOutcome, workers: int,
                     if slot.done >= recycle_after:
                         _stop(slot)
                 on_outcome(task, outcome)
+    except BaseException:  # Ctrl-C or a failing callback: no grace for episodes still running
+        for slot in slots:
+            if slot.task is not None:
+                pid = slot.process.pid if slot.process is not None else None
+                _kill(slot)
+                if pid is not None:
+                    _remove_partial(slot.task, pid)
+        raise
     finally:
         for slot in slots:
             _stop(slot)
@@ -119,6 +132,19 @@ def _time_out(slot: _Slot, timeout_s: float) -> dict:
             "error": f"{what}; worker killed", "wall_s": round(time.monotonic() - began, 3)}
 
 
+def worker_context():
+    """The multiprocessing context for workers; starts the fork server (once per driver process)."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["cosim.batch.preload"])
+    from multiprocessing import forkserver
+
+    with _thread_env():  # the server, and so every worker forked from it, has the thread caps
+        forkserver.ensure_running()
+    return ctx
+
+
 @contextmanager
 def _thread_env():
     """Spawned children inherit os.environ at start: set the thread caps only around that moment."""
@@ -136,7 +162,8 @@ def _thread_env():
 
 def _start(ctx, slot: _Slot) -> None:
     parent_conn, child_conn = ctx.Pipe(duplex=True)
-    process = ctx.Process(target=worker_loop, args=(child_conn,), name="cosim-batch-worker", daemon=True)
+    environ = {**os.environ, **THREAD_ENV}
+    process = ctx.Process(target=worker_loop, args=(child_conn, environ), name="cosim-batch-worker", daemon=True)
     with _thread_env():
         process.start()
     child_conn.close()

@@ -56,13 +56,13 @@ def write_report(suite: Suite, table, records: Mapping[str, dict], out_dir: Path
                            _figure_speed_ranges(suite, records, fig_dir / "speed_difference_by_range.png"))
                if p is not None]
 
-    tables = [_aggregate(ok, "network", "By network"), _aggregate(ok, "controller", "By controller")]
+    tables = [_aggregate(table, "network", "By network"), _aggregate(table, "controller", "By controller")]
     for key in ("perturbation_level", "vehicles_per_hour", *suite.varying_keys):
         if key in ("network", "controller", "seed", "controller.type", "perturbation.level",
                    "traffic.vehicles_per_hour") or key not in table:
             continue
         if table[key].nunique(dropna=False) > 1 and not any(t.title == f"By {key}" for t in tables):
-            tables.append(_aggregate(ok, key, f"By {key}"))
+            tables.append(_aggregate(table, key, f"By {key}"))
     failures = table[table["batch_status"].isin(FAILED_STATUSES + ("missing",))]
     fail_table = _Table("Failures", ("episode", "status", "error"),
                         tuple((r.episode_id, r.batch_status, str(r.error or "")) for r in failures.itertuples()))
@@ -101,13 +101,15 @@ def _mean_std(series, decimals: int) -> str:
     return f"{mean:.{decimals}f} ± {std:.{decimals}f}" if math.isfinite(std) else f"{mean:.{decimals}f}"
 
 
-def _aggregate(ok, key: str, title: str) -> _Table:
-    metrics = [(c, h, d) for c, h, d in HEADLINE_METRICS if c in ok]
-    header = (key, "n", *(h for _, h, _ in metrics))
+def _aggregate(table, key: str, title: str) -> _Table:
+    """One row per value of `key`: episodes succeeded / all, then each metric over the succeeded ones."""
+    metrics = [(c, h, d) for c, h, d in HEADLINE_METRICS if c in table]
+    header = (key, "ok / n", *(h for _, h, _ in metrics))
     rows = []
-    if key in ok and not ok.empty:
-        for value, group in ok.groupby(key, sort=True, dropna=False):
-            rows.append((_fmt(value), str(len(group)), *(_mean_std(group[c], d) for c, _, d in metrics)))
+    if key in table and not table.empty:
+        for value, group in table.groupby(key, sort=True, dropna=False):
+            ok = group[group["batch_status"] == OK]
+            rows.append((_fmt(value), f"{len(ok)} / {len(group)}", *(_mean_std(ok[c], d) for c, _, d in metrics)))
     return _Table(title, header, tuple(rows))
 
 

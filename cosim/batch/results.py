@@ -17,7 +17,7 @@ SCENARIO_COLUMNS = ("name", "network", "seed", "controller", "perturbation_level
                     "duration_s")
 # Dotted keys that a scenario column above already shows.
 _ALIASES = {"perturbation.level", "traffic.vehicles_per_hour", "controller.type"}
-RECORD_COLUMNS = ("episode_id", "index", "batch_status", "status", "error", "wall_s", "attempt")
+RECORD_COLUMNS = ("episode_id", "index", "batch_status", "status", "error", "wall_s", "cpu_s", "attempt")
 
 
 def controller_label(scenario) -> str:
@@ -44,6 +44,7 @@ def make_record(spec: EpisodeSpec, outcome: Mapping, backend: str, attempt: int)
         "status": summary.get("status", batch_status) if summary else batch_status,
         "error": outcome.get("error"),
         "wall_s": outcome.get("wall_s"),
+        "cpu_s": outcome.get("cpu_s"),
         "attempt": attempt,
         "backend": backend,
         "worker_pid": outcome.get("worker_pid"),
@@ -101,7 +102,7 @@ def build_table(suite: Suite, records: Mapping[str, dict]):
         record = records.get(spec.episode_id)
         row: dict[str, Any] = {"episode_id": spec.episode_id, "index": spec.index}
         if record is None:
-            row.update(batch_status="missing", status="missing", error=None, wall_s=None, attempt=0)
+            row.update(batch_status="missing", status="missing", error=None, wall_s=None, cpu_s=None, attempt=0)
         else:
             row.update({k: record.get(k) for k in RECORD_COLUMNS[2:]})
         row.update(scenario_keys(spec))

@@ -37,7 +37,7 @@ def set_thread_env() -> None:
 def run_task(task: EpisodeTask) -> dict:
     """Run one episode; never raises for an episode's own failure (the outcome says `error`)."""
     set_thread_env()
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     outcome = {"episode_id": task.episode_id, "worker_pid": os.getpid()}
     try:
         _inject_fault(task.episode_id)
@@ -53,15 +53,21 @@ def run_task(task: EpisodeTask) -> dict:
         outcome.update(batch_status="error", error=f"{type(exc).__name__}: {exc}{where}", summary=None,
                        traceback="".join(traceback.format_exception(exc))[-4000:])
     outcome["wall_s"] = round(time.perf_counter() - start, 3)
+    outcome["cpu_s"] = round(time.process_time() - cpu_start, 3)
     return outcome
 
 
-def worker_loop(conn) -> None:
+def worker_loop(conn, environ: dict | None = None) -> None:
     """Local-pool worker: receive tasks on `conn` until None or EOF.
 
-    Per task it sends ("started", id) and then ("done", outcome), so the driver's timeout counts the
-    episode itself, not this process's start-up imports.
+    `environ` is the driver's environment when it started this worker (a worker forked from the fork
+    server would otherwise see the server's, from whenever that started). Per task it sends
+    ("started", id) and then ("done", outcome), so the driver's timeout counts the episode itself, not
+    this process's start-up imports.
     """
+    if environ is not None:
+        os.environ.clear()
+        os.environ.update(environ)
     set_thread_env()
     _die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
@@ -140,3 +146,11 @@ def _json_default(value):
     if hasattr(value, "tolist"):
         return value.tolist()
     return str(value)
+
+
+def cpu_burn(n: int) -> float:
+    """Pure-Python busy loop (no I/O, no libraries) for the bench's machine calibration; returns n's sum."""
+    total = 0
+    for i in range(n):
+        total += i & 7
+    return float(total)
