@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Optional
 
+import numpy as np
 import yaml
 
 from .loop import EpisodeResult, run_episode
@@ -36,6 +37,11 @@ def write_episode(result: EpisodeResult, out: Path) -> None:
     log = dict(result.log)
     log.update({f"target_track_{k}": v for k, v in result.target_track.items()})
     write_npz_deterministic(out / "log.npz", log)
+    if result.frames:  # camera frames kept every sensors.camera.log_every_frames
+        frames = sorted(result.frames)
+        write_npz_deterministic(out / "frames.npz", {
+            "frame": np.array(frames),
+            **{name: np.stack([result.frames[f][name] for f in frames]) for name in result.frames[frames[0]]}})
     (out / "scenario.yaml").write_text(yaml.safe_dump(s.to_dict(), sort_keys=False))
     write_sumocfg(out / "run.sumocfg", result.net_path, s.step_s, s.seed, s.duration_s)
     if s.output.plot and len(result.log.get("frame", ())):

@@ -120,3 +120,25 @@ def test_vanished_target_is_a_status(tmp_path):
         traffic.step()
         assert traffic.status.state in ("target_vanished", "target_arrived")
         assert traffic.target_state() is None
+
+
+def _next_light_states(traffic, n):
+    seen = []
+    for _ in range(n):
+        traffic.mirror_ego(traffic.ego_start)
+        traffic.step()
+        for _tls, _idx, dist, state in traffic._ts.vehicle.getNextTLS(TARGET_ID):
+            if dist < 30.0:
+                seen.append(state)
+    return seen
+
+
+def test_lights_turn_green_for_the_target_as_released(tmp_path):
+    forced, _ = make_traffic(tmp_path, network="grid", seed=0, target={"obey_red_lights": False})
+    with forced:
+        states = _next_light_states(forced, 1500)
+    assert states and all(s in "Gg" for s in states)
+    obeying, _ = make_traffic(tmp_path, network="grid", seed=0, target={"obey_red_lights": True})
+    with obeying:
+        states = _next_light_states(obeying, 1500)
+    assert any(s in "rRyY" for s in states)  # the same route meets red lights when they are not forced
