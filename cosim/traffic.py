@@ -188,15 +188,16 @@ class Traffic:
         self._route = self._initial_route(start_edge_min)
         ts.route.add("target_route", self._route)
         depart_pos = start_edge_min - 5.0
-        ts.vehicle.add(TARGET_ID, "target_route", typeID="cosim_target", depart="now", departLane="0",
+        lane_index = self._start_lane_index(self._route[0])
+        ts.vehicle.add(TARGET_ID, "target_route", typeID="cosim_target", depart="now", departLane=str(lane_index),
                        departPos=f"{depart_pos:.3f}", departSpeed="0")
         ts.vehicle.setColor(TARGET_ID, (*TARGET_COLOR, 255))
         ego_center_s = 1.0 + s.ego.length_m / 2.0
-        x0, y0 = ts.simulation.convert2D(self._route[0], ego_center_s, 0)
-        x1, y1 = ts.simulation.convert2D(self._route[0], ego_center_s + 1.0, 0)
+        x0, y0 = ts.simulation.convert2D(self._route[0], ego_center_s, lane_index)
+        x1, y1 = ts.simulation.convert2D(self._route[0], ego_center_s + 1.0, lane_index)
         self.ego_start = EgoState(x=x0, y=y0, yaw=math.atan2(y1 - y0, x1 - x0), v=0.0)
         ts.route.add("ego_route", [self._route[0]])
-        ts.vehicle.add(EGO_ID, "ego_route", typeID="cosim_ego", depart="now", departLane="0",
+        ts.vehicle.add(EGO_ID, "ego_route", typeID="cosim_ego", depart="now", departLane=str(lane_index),
                        departPos=f"{ego_center_s + s.ego.length_m / 2.0:.3f}", departSpeed="0")
         ts.vehicle.setColor(EGO_ID, (*EGO_COLOR, 255))
         ts.vehicle.setSpeedMode(EGO_ID, 0)
@@ -207,6 +208,13 @@ class Traffic:
         ts.simulationStep()
         if TARGET_ID not in ts.vehicle.getIDList():
             raise RouteError(f"target.route: SUMO could not insert the target on edge {self._route[0]!r}; see {self.log_path}")
+
+    def _start_lane_index(self, edge: str) -> int:
+        """The rightmost lane of the start edge that passenger cars may use (not a bus or bike lane)."""
+        for i in range(self._ts.edge.getLaneNumber(edge)):
+            if self._lane_allows_passenger(f"{edge}_{i}"):
+                return i
+        raise RouteError(f"target.route[0]: edge {edge!r} has no lane that passenger cars may use")
 
     def _lane_allows_passenger(self, lane: str) -> bool:
         ts = self._ts

@@ -109,3 +109,13 @@ def test_perturbation_schedule_matches_release():
     active = [f for f in range(120) if s.perturbation.active(f)]
     assert active == [30, 31, 32, 70, 71, 72, 110, 111, 112]
     assert not scenario_from_dict({"name": "x", "network": "r"}).perturbation.active(30)
+
+
+def test_documented_defaults_are_the_real_defaults():
+    import yaml
+
+    text = (REPO / "docs" / "scenarios.md").read_text()
+    block = text.split("```yaml\n", 1)[1].split("```", 1)[0]
+    documented = yaml.safe_load(block)
+    assert scenario_from_dict(documented) == scenario_from_dict({"name": "example", "network": "roundabout"})
+    assert documented == scenario_from_dict({"name": "example", "network": "roundabout"}).to_dict()
