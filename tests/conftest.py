@@ -2,25 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import subprocess
 from pathlib import Path
 
 import pytest
+from netbuild import build_net
 
 REPO = Path(__file__).resolve().parents[1]
-
-
-def netconvert(tmp: Path, name: str, nodes: str, edges: str) -> Path:
-    import sumo
-
-    (tmp / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
-    (tmp / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
-    out = tmp / f"{name}.net.xml"
-    subprocess.run([os.path.join(sumo.SUMO_HOME, "bin", "netconvert"), "-n", str(tmp / f"{name}.nod.xml"),
-                    "-e", str(tmp / f"{name}.edg.xml"), "-o", str(out), "--no-turnarounds", "false"],
-                   check=True, capture_output=True)
-    return out
 
 
 @pytest.fixture(scope="session")
@@ -33,7 +20,7 @@ def two_islands_net(tmp_path_factory) -> Path:
              '<edge id="-A" from="a1" to="a0" numLanes="1" speed="13.89"/>'
              '<edge id="B" from="b0" to="b1" numLanes="1" speed="13.89"/>'
              '<edge id="-B" from="b1" to="b0" numLanes="1" speed="13.89"/>')
-    return netconvert(tmp, "islands", nodes, edges)
+    return build_net(tmp, "islands", nodes, edges)
 
 
 @pytest.fixture
@@ -43,3 +30,12 @@ def scenario_dict():
         base.update(over)
         return base
     return make
+
+
+@pytest.fixture(scope="module")
+def straight_net(tmp_path_factory) -> Path:
+    """A 400 m two-way road, two lanes each way, along +x at y = 0."""
+    tmp = tmp_path_factory.mktemp("render_straight")
+    return build_net(tmp, "straight", '<node id="a" x="0" y="0"/><node id="b" x="400" y="0"/>',
+                     '<edge id="E" from="a" to="b" numLanes="2" speed="13.89"/>'
+                     '<edge id="-E" from="b" to="a" numLanes="2" speed="13.89"/>', keep_offsets=False)

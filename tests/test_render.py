@@ -21,26 +21,6 @@ from render.frame import Frame
 REPO = Path(__file__).resolve().parents[1]
 
 
-def make_net(tmp: Path, name: str, nodes: str, edges: str) -> Path:
-    import sumo
-
-    (tmp / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
-    (tmp / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
-    out = tmp / f"{name}.net.xml"
-    subprocess.run([os.path.join(sumo.SUMO_HOME, "bin", "netconvert"), "-n", str(tmp / f"{name}.nod.xml"),
-                    "-e", str(tmp / f"{name}.edg.xml"), "-o", str(out)], check=True, capture_output=True)
-    return out
-
-
-@pytest.fixture(scope="module")
-def straight_net(tmp_path_factory) -> Path:
-    """A 400 m two-way road, two lanes each way, along +x at y = 0."""
-    tmp = tmp_path_factory.mktemp("render_straight")
-    return make_net(tmp, "straight", '<node id="a" x="0" y="0"/><node id="b" x="400" y="0"/>',
-                    '<edge id="E" from="a" to="b" numLanes="2" speed="13.89"/>'
-                    '<edge id="-E" from="b" to="a" numLanes="2" speed="13.89"/>')
-
-
 # ---------------------------------------------------------------------- intrinsics and poses
 def test_intrinsics_from_fov_match_the_pinhole_formula():
     k = cam.Intrinsics.from_fov(1200, 352, 130.0)

@@ -12,8 +12,6 @@ from cosim.errors import RenderError
 from cosim.scenario import CameraConfig
 from cosim.world import VehicleState, WorldSnapshot
 
-from test_render import straight_net  # noqa: F401  (module fixture: a 400 m two-way road)
-
 pytestmark = pytest.mark.gl
 
 SMALL = CameraConfig(width_px=320, height_px=240, fov_deg=90.0)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import subprocess
 import time
 from pathlib import Path
 
@@ -12,23 +11,14 @@ import pytest
 import shapely
 import sumo
 
+from netbuild import build_net
+
 from cosim.errors import NetworkError
 from cosim.geometry import OrientedBox
 from cosim.roadmap import RoadMap, offset_polyline
 
-NETCONVERT = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
 A10KW = Path(sumo.SUMO_HOME) / "tools" / "game" / "A10KW" / "osm.net.xml"
 LANE_W = 3.2  # SUMO default lane width
-
-
-def build_net(directory: Path, name: str, nodes: str, edges: str) -> Path:
-    nod, edg, out = directory / f"{name}.nod.xml", directory / f"{name}.edg.xml", directory / f"{name}.net.xml"
-    nod.write_text(f"<nodes>{nodes}</nodes>")
-    edg.write_text(f"<edges>{edges}</edges>")
-    subprocess.run([str(NETCONVERT), "--node-files", str(nod), "--edge-files", str(edg), "-o", str(out),
-                    "--offset.disable-normalization", "--no-turnarounds", "--no-warnings"],
-                   check=True, capture_output=True, env={**os.environ, "SUMO_HOME": sumo.SUMO_HOME})
-    return out
 
 
 @pytest.fixture(scope="module")

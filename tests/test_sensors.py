@@ -1,6 +1,5 @@
 """The camera in the loop: frames in the episode log, the MP4, and `cosim render`."""
 
-import json
 import subprocess
 import sys
 from pathlib import Path
