@@ -83,9 +83,11 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
                 gap = math.hypot(world.target.x - ego.x, world.target.y - ego.y)
                 was_lost = lost.update(gap, ego.v, world.target.v)
 
-                t0 = time.perf_counter()
-                images = sensors.capture(world) if sensors else {}
-                render_ms.append((time.perf_counter() - t0) * 1e3) if sensors else None
+                images = {}
+                if sensors:
+                    t0 = time.perf_counter()
+                    images = sensors.capture(world)
+                    render_ms.append((time.perf_counter() - t0) * 1e3)
                 obs = perception.observe(world, ego, images)
                 u = controller.act(obs)
                 result = getattr(controller, "last_result", None)
@@ -127,8 +129,9 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
     arrays, track = log.arrays(), target_track.arrays()
     summary = _summarize(scenario, model, arrays, track, status, frames_survived, n_steps,
                          ego_monitor, target_monitor, controller)
-    summary.update(wall_time_s=round(wall_s, 3), teleports=int(teleports), network_path=str(net.path))
-    timings = {
+    summary.update(teleports=int(teleports), network_path=str(net.path))
+    timings = {  # kept out of the summary, which depends on the seed only
+        "wall_time_s": wall_s,
         "mpc_step_ms_median": float(np.median(solve_ms)) if solve_ms else None,
         "solver_ms_median": float(np.median(solver_ms)) if solver_ms else None,
         "render_ms_median": float(np.median(render_ms)) if render_ms else None,

@@ -261,7 +261,7 @@ def test_kill_9_then_resume_loses_nothing_and_runs_each_episode_once(tmp_path, s
         proc.wait(timeout=30)
     assert len(workers) >= 3, f"expected a fork server and two workers, saw {workers}"
     t0 = time.monotonic()
-    while any(alive(pid) for pid in workers) and time.monotonic() - t0 < 15:
+    while any(alive(pid) for pid in workers) and time.monotonic() - t0 < 5:
         time.sleep(0.1)
     assert not any(alive(pid) for pid in workers), "workers outlived the killed batch"
 

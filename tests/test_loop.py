@@ -14,7 +14,7 @@ def test_same_seed_gives_byte_identical_log(tmp_path, scenario_dict):
     a = cosim.run(s, tmp_path / "a")
     b = cosim.run(s, tmp_path / "b")
     assert (tmp_path / "a" / "log.npz").read_bytes() == (tmp_path / "b" / "log.npz").read_bytes()
-    assert a.summary["mte"] == b.summary["mte"]
+    assert a.summary == b.summary  # every metric, not only the log
     c = cosim.run(scenario_from_dict(scenario_dict(duration_s=12.0, seed=6, traffic={"vehicles_per_hour": 600},
                                                    perturbation={"level": 0.3})), tmp_path / "c")
     assert (tmp_path / "a" / "log.npz").read_bytes() != (tmp_path / "c" / "log.npz").read_bytes()

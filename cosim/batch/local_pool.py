@@ -163,7 +163,8 @@ def _thread_env():
 def _start(ctx, slot: _Slot) -> None:
     parent_conn, child_conn = ctx.Pipe(duplex=True)
     environ = {**os.environ, **THREAD_ENV}
-    process = ctx.Process(target=worker_loop, args=(child_conn, environ), name="cosim-batch-worker", daemon=True)
+    process = ctx.Process(target=worker_loop, args=(child_conn, environ, os.getpid()), name="cosim-batch-worker",
+                          daemon=True)
     with _thread_env():
         process.start()
     child_conn.close()

@@ -57,7 +57,7 @@ def run_task(task: EpisodeTask) -> dict:
     return outcome
 
 
-def worker_loop(conn, environ: dict | None = None) -> None:
+def worker_loop(conn, environ: dict | None = None, driver_pid: int | None = None) -> None:
     """Local-pool worker: receive tasks on `conn` until None or EOF.
 
     `environ` is the driver's environment when it started this worker (a worker forked from the fork
@@ -70,6 +70,8 @@ def worker_loop(conn, environ: dict | None = None) -> None:
         os.environ.update(environ)
     set_thread_env()
     _die_with_parent()
+    if driver_pid is not None:
+        _exit_when_gone(driver_pid)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
     preload()
     while True:
@@ -120,6 +122,37 @@ def _die_with_parent() -> None:
         return
     if os.getppid() == 1:  # the driver died before prctl took effect
         os._exit(1)
+
+
+def _exit_when_gone(driver_pid: int) -> None:
+    """Exit as soon as the driver dies (e.g. kill -9), even mid-episode.
+
+    The worker's parent is the fork server, not the driver, and the fork server only exits once every
+    worker has; without this a worker would finish its episode (minutes) for nobody.
+    """
+    import threading
+
+    try:
+        pidfd = os.pidfd_open(driver_pid)  # Linux >= 5.3: readable once that process has exited
+    except (AttributeError, OSError):
+        pidfd = None
+
+    def watch() -> None:
+        import select
+
+        while True:
+            if pidfd is not None:
+                select.select([pidfd], [], [])
+                os._exit(1)
+            try:
+                os.kill(driver_pid, 0)
+            except ProcessLookupError:
+                os._exit(1)
+            except PermissionError:
+                pass
+            time.sleep(1.0)
+
+    threading.Thread(target=watch, name="cosim-driver-watch", daemon=True).start()
 
 
 def _inject_fault(episode_id: str) -> None:
