@@ -75,6 +75,7 @@ def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int =
 def _run_locked(suite: Suite, out: Path, workers: int, backend: str, ray_address: Optional[str],
                 progress: bool) -> BatchResult:
     episodes_dir, results_dir = out / "episodes", out / "results"
+    _remove_leftovers(out)
     _write_text(out / "suite.yaml", yaml.safe_dump(suite.raw, sort_keys=False))
     records = read_records(results_dir)
     todo = [spec for spec in suite.episodes if not is_finished(records.get(spec.episode_id), spec, episodes_dir)]
@@ -135,6 +136,20 @@ def finalize(suite: Suite, out_dir: Path, run_info: Optional[dict] = None):
     csv_path, parquet_path = write_table(table, out_dir)
     report = write_report(suite, table, records, out_dir, run_info)
     return csv_path, parquet_path, report.markdown, report.html
+
+
+def _remove_leftovers(out: Path) -> None:
+    """Temporary files and folders of an earlier, killed run (we hold the lock: no one else writes here)."""
+    import shutil
+
+    for folder in (out / "episodes", out / "results", out):
+        for stale in folder.glob(".*.tmp-*"):
+            if stale.is_dir():
+                shutil.rmtree(stale, ignore_errors=True)
+            else:
+                stale.unlink(missing_ok=True)
+        for stale in folder.glob(".*.old-*"):  # the atomic directory's replaced version
+            shutil.rmtree(stale, ignore_errors=True)
 
 
 def _lock(out: Path):
