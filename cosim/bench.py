@@ -16,20 +16,36 @@ def _bench_scenario(network: str, steps: int, seed: int = 0):
                                "duration_s": steps * 0.1, "step_s": 0.1})
 
 
-def bench_mpc(steps: int = 300, network: str = "roundabout", **_) -> dict:
-    """Median ms per MPC step (whole solve() incl. cvxpy) and median Clarabel time over a real episode."""
+def bench_mpc(steps: int = 300, network: str = "roundabout", slsqp_steps: int = 200, **_) -> dict:
+    """Median ms per MPC step (whole solve() incl. cvxpy) and median Clarabel time over a real episode,
+    beside the released SLSQP formulation solved on the same states."""
     from .loop import run_episode
     from .networks import resolve_network
+
+    from .controllers.slsqp import SLSQPController
+    from .ego import EgoState
 
     if steps < 200:
         steps = 200
     scenario = _bench_scenario(network, steps)
     resolve_network(network)
+    # The released SLSQP formulation, timed on the very same states (its controls are not applied).
+    reference = SLSQPController(scenario.ego.paper, scenario.controller.mpc, scenario.step_s)
+    slsqp_ms = []
+
+    def time_reference(world, _images):
+        if world.target is not None and len(slsqp_ms) < slsqp_steps:
+            ego = EgoState(world.ego.x, world.ego.y, world.ego.yaw, world.ego.v)
+            slsqp_ms.append(reference.solve(ego, world.target).solve_time_s * 1e3)
+
     with tempfile.TemporaryDirectory() as tmp:
-        result = run_episode(scenario, Path(tmp), progress=False, collect_solve_times=True)
+        result = run_episode(scenario, Path(tmp), progress=False, collect_solve_times=True,
+                             frame_hook=time_reference if slsqp_steps else None)
     solve = np.asarray(result.timings["mpc_step_ms_all"])
     solver = np.asarray(result.timings["solver_ms_all"])
     return {
+        "slsqp_released_ms_median": round(float(np.median(slsqp_ms)), 3) if slsqp_ms else None,
+        "slsqp_steps": len(slsqp_ms),
         "bench": "mpc", "network": network, "steps": int(len(solve)),
         "mpc_step_ms_median": round(float(np.median(solve)), 3),
         "mpc_step_ms_p90": round(float(np.percentile(solve, 90)), 3),

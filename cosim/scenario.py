@@ -108,7 +108,7 @@ class PolicyConfig:
 
 @dataclass(frozen=True)
 class ControllerConfig:
-    type: Literal["mpc", "policy"] = "mpc"
+    type: Literal["mpc", "mpc_slsqp", "policy"] = "mpc"  # mpc_slsqp: the released SLSQP formulation
     perception: Literal["ground_truth"] = "ground_truth"
     mpc: MPCConfig = MPCConfig()
     policy: PolicyConfig = PolicyConfig()

@@ -21,6 +21,12 @@ def make_controller(scenario, model) -> Controller:
         from .mpc import MPCController
 
         return MPCController(model, scenario.controller.mpc, scenario.step_s)
+    if kind == "mpc_slsqp":
+        from .slsqp import SLSQPController
+
+        if scenario.ego.model != "paper":
+            raise ScenarioError("controller.type: 'mpc_slsqp' (the released formulation) needs ego.model 'paper'")
+        return SLSQPController(scenario.ego.paper, scenario.controller.mpc, scenario.step_s)
     if kind == "policy":
         try:
             from learning.policy import PolicyController  # type: ignore[import-not-found]
