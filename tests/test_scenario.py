@@ -53,7 +53,7 @@ def test_config_is_frozen():
     ("name: x\nnetwork: roundabout\nstep_s: 0\n", "step_s: must be > 0"),
     ("name: x\nnetwork: roundabout\nego: {paper: {length_m: -1}}\n", "ego.paper.length_m: must be > 0"),
     ("name: x\nnetwork: roundabout\nego: {model: tank}\n", "ego.model: expected 'paper' or 'bicycle'"),
-    ("name: x\nnetwork: roundabout\ncontroller: {type: pid}\n", "controller.type: expected 'mpc' or 'policy'"),
+    ("name: x\nnetwork: roundabout\ncontroller: {type: pid}\n", "controller.type: expected 'mpc' or 'mpc_slsqp' or 'policy', got 'pid'"),
     ("name: x\nnetwork: roundabout\ntarget: {route: []}\n", "target.route: must be 'random' or a non-empty list"),
     ("name: x\nnetwork: roundabout\ntarget: {brakes: [{at_s: 500}]}\n", "target.brakes[0].at_s: 500.0 is after duration_s"),
     ("name: x\nnetwork: roundabout\nperturbation: {level: -0.1}\n", "perturbation.level: must be in [0, 5]"),
