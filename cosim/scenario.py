@@ -284,8 +284,17 @@ def _plain(value):
 def load_scenario(path: str | Path, overrides: typing.Sequence[str] | typing.Mapping[str, Any] = ()) -> Scenario:
     """Read a scenario YAML, apply `a.b=value` overrides, resolve relative paths, validate."""
     path = Path(path)
+    data = read_yaml_mapping(path, "scenario", "scenario keys at the top level")
+    data = apply_overrides(data, overrides)
+    data = _resolve_paths(data, path.parent)
+    data.setdefault("source", str(path))
+    return scenario_from_dict(data, source=str(path))
+
+
+def read_yaml_mapping(path: Path, what: str, expected: str) -> dict:
+    """Parse a YAML file whose top level must be a mapping; every failure is one ScenarioError line."""
     if not path.is_file():
-        raise ScenarioError(f"{path}: scenario file not found")
+        raise ScenarioError(f"{path}: {what} file not found")
     try:
         data = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:
@@ -296,11 +305,8 @@ def load_scenario(path: str | Path, overrides: typing.Sequence[str] | typing.Map
     except UnicodeDecodeError:
         raise ScenarioError(f"{path}: not a text file") from None
     if not isinstance(data, dict):
-        raise ScenarioError(f"{path}: expected a mapping of scenario keys at the top level")
-    data = apply_overrides(data, overrides)
-    data = _resolve_paths(data, path.parent)
-    data.setdefault("source", str(path))
-    return scenario_from_dict(data, source=str(path))
+        raise ScenarioError(f"{path}: expected a mapping of {expected}")
+    return data
 
 
 def scenario_from_dict(data: dict, source: str = "<dict>") -> Scenario:

@@ -140,16 +140,16 @@ def worker_context():
     ctx.set_forkserver_preload(["cosim.batch.preload"])
     from multiprocessing import forkserver
 
-    with _thread_env():  # the server, and so every worker forked from it, has the thread caps
+    with patched_environ(THREAD_ENV):  # the server, and so every worker forked from it, has the thread caps
         forkserver.ensure_running()
     return ctx
 
 
 @contextmanager
-def _thread_env():
-    """Spawned children inherit os.environ at start: set the thread caps only around that moment."""
-    saved = {k: os.environ.get(k) for k in THREAD_ENV}
-    os.environ.update(THREAD_ENV)
+def patched_environ(env: dict):
+    """Children inherit os.environ when they start: set `env` only around that moment."""
+    saved = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)
     try:
         yield
     finally:
@@ -165,7 +165,7 @@ def _start(ctx, slot: _Slot) -> None:
     environ = {**os.environ, **THREAD_ENV}
     process = ctx.Process(target=worker_loop, args=(child_conn, environ, os.getpid()), name="cosim-batch-worker",
                           daemon=True)
-    with _thread_env():
+    with patched_environ(THREAD_ENV):
         process.start()
     child_conn.close()
     slot.process, slot.conn, slot.done = process, parent_conn, 0

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Iterable, Optional
 
 from ..errors import DependencyMissing
-from .local_pool import OnOutcome
+from .local_pool import OnOutcome, patched_environ
 from .worker import FAULT_ENV, THREAD_ENV, EpisodeTask, run_task
 
 _POLL_S = 0.5
@@ -74,16 +74,8 @@ def _init(ray, address: Optional[str], workers: int) -> None:
         return
     # A local Ray's raylet inherits this process's environment and passes it to its workers; that is
     # seconds faster than a runtime_env, which needs Ray's runtime-env agent for every new worker.
-    saved = {k: os.environ.get(k) for k in env}
-    os.environ.update(env)
-    try:
+    with patched_environ(env):
         ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False, configure_logging=False)
-    finally:
-        for key, value in saved.items():
-            if value is None:
-                os.environ.pop(key, None)
-            else:
-                os.environ[key] = value
 
 
 def _get(ray, ref, task: EpisodeTask, t0: float) -> dict:

@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 from typing import Any, Mapping, Optional
 
+from ..record import pid_alive
 from .suite import EpisodeSpec, Suite
 
 OK = "ok"
@@ -74,7 +75,7 @@ def read_records(results_dir: Path) -> dict[str, dict]:
         return records
     for stale in results_dir.glob(".*.json.tmp-*"):
         pid = stale.name.rsplit("-", 1)[-1]
-        if not pid.isdigit() or not _pid_alive(int(pid)):
+        if not pid.isdigit() or not pid_alive(int(pid)):
             stale.unlink(missing_ok=True)
     for path in sorted(results_dir.glob("*.json")):
         try:
@@ -139,12 +140,3 @@ def write_table(table, out_dir: Path) -> tuple[Path, Path]:
     os.replace(tmp, parquet_path)
     return csv_path, parquet_path
 
-
-def _pid_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True

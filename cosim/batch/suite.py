@@ -27,10 +27,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
 
 from ..errors import ScenarioError, UserError
-from ..scenario import Scenario, apply_overrides, load_scenario, scenario_from_dict
+from ..scenario import Scenario, apply_overrides, load_scenario, read_yaml_mapping, scenario_from_dict
 
 SUITE_KEYS = ("name", "description", "base", "set", "matrix", "episodes", "timeout_s", "recycle_after")
 DEFAULT_TIMEOUT_S = 1800.0
@@ -78,18 +77,7 @@ class Suite:
 def load_suite(path: str | Path) -> Suite:
     """Read and expand a suite YAML; raises ScenarioError (exit 2) naming the key or the episode."""
     path = Path(path)
-    if not path.is_file():
-        raise ScenarioError(f"{path}: suite file not found")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
-        raise ScenarioError(f"{path}: malformed YAML{where}: {getattr(exc, 'problem', None) or 'invalid YAML'}") from None
-    except UnicodeDecodeError:
-        raise ScenarioError(f"{path}: not a text file") from None
-    if not isinstance(data, dict):
-        raise ScenarioError(f"{path}: expected a mapping of suite keys ({', '.join(SUITE_KEYS)})")
+    data = read_yaml_mapping(path, "suite", f"suite keys ({', '.join(SUITE_KEYS)})")
     data.setdefault("name", path.stem)
     return suite_from_dict(data, base_dir=path.parent, source=str(path))
 
