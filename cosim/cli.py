@@ -61,6 +61,9 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `cosim networks | head`: the reader left; not an error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except CosimError as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return exc.exit_code

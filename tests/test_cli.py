@@ -105,3 +105,17 @@ def test_run_writes_a_complete_output_dir(tmp_path):
     assert "roundabout.net.xml" in (out / "run.sumocfg").read_text()
     assert "Warning" not in proc.stderr  # SUMO's chatter stays in sumo.log
     assert [p.name for p in tmp_path.iterdir()] == ["run"]  # no temp dirs left behind
+
+
+def test_internal_errors_exit_1_with_one_line(monkeypatch, capsys):
+    """A bug (not bad input) must not look like a user error, and must not dump a traceback."""
+    from cosim import cli, runner
+
+    def broken(*_args, **_kwargs):
+        raise RuntimeError("solver state corrupted")
+
+    monkeypatch.setattr(runner, "run", broken)
+    code = cli.main(["run", str(REPO / "scenarios" / "roundabout.yaml"), "--no-progress"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1
+    assert err == ["cosim: internal error: RuntimeError: solver state corrupted (set COSIM_DEBUG=1 for a traceback)"]
