@@ -105,9 +105,11 @@ class Traffic:
         ts = _libsumo()
         s = self.scenario
         self.log_path.parent.mkdir(parents=True, exist_ok=True)
+        # Collisions are judged by cosim's own oriented boxes: SUMO's lane-based gaps misjudge the
+        # ego, which moveToXY maps onto lanes, and would log collisions that did not happen.
         args = [sumo_binary(), "-n", str(self.net_path), "--seed", str(s.seed), "--step-length", str(s.step_s),
                 "--log", str(self.log_path), "--no-step-log", "true", "--duration-log.disable", "true",
-                "--collision.action", "warn", "--begin", "0", "--device.rerouting.probability", "0"]
+                "--collision.action", "none", "--begin", "0", "--device.rerouting.probability", "0"]
         self._silence_stderr()
         try:
             ts.start(args)
