@@ -25,6 +25,10 @@ class RouteError(UserError):
     """A requested route does not exist on the network."""
 
 
+class OutputError(UserError):
+    """The output path cannot be used: it is not a previous result to replace, or cannot be written."""
+
+
 class SumoError(CosimError):
     """SUMO failed while running (not caused by user input)."""
 

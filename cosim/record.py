@@ -17,7 +17,10 @@ from typing import Iterator
 
 import numpy as np
 
+from .errors import OutputError
+
 _ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)
+
 
 
 class EpisodeLog:
@@ -88,14 +91,21 @@ def atomic_directory(final: Path) -> Iterator[Path]:
     (or, after a kill, left with a `.tmp-` name that the next run cleans up).
     """
     final = Path(final).resolve()
-    final.parent.mkdir(parents=True, exist_ok=True)
+    _check_replaceable(final)
+    try:
+        final.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"{final}: cannot create the output folder ({exc.strerror})") from None
     for stale in final.parent.glob(f".{final.name}.tmp-*"):
         pid = stale.name.rsplit("-", 1)[-1]
         if not pid.isdigit() or not pid_alive(int(pid)):
             shutil.rmtree(stale, ignore_errors=True)
     tmp = final.parent / f".{final.name}.tmp-{os.getpid()}"
     shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir()
+    try:
+        tmp.mkdir()
+    except OSError as exc:
+        raise OutputError(f"{final}: cannot write the output folder ({exc.strerror})") from None
     try:
         yield tmp
     except BaseException:
@@ -109,6 +119,23 @@ def atomic_directory(final: Path) -> Iterator[Path]:
     os.replace(tmp, final)
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
+
+
+RUN_MARKER = "summary.json"  # a folder holding one is a cosim result that a rerun may replace
+
+
+def _check_replaceable(final: Path) -> None:
+    """Never replace what is not a previous result: a file, the working folder, or a user's folder."""
+    if not final.exists():
+        return
+    if not final.is_dir():
+        raise OutputError(f"{final}: output path exists and is not a folder")
+    cwd = Path.cwd().resolve()
+    if final == cwd or final in cwd.parents:
+        raise OutputError(f"{final}: output folder is the current folder or contains it; choose a new folder")
+    if any(final.iterdir()) and not (final / RUN_MARKER).is_file():
+        raise OutputError(f"{final}: output folder exists and is not a cosim result (no {RUN_MARKER}); "
+                          "choose a new or empty folder")
 
 
 def pid_alive(pid: int) -> bool:

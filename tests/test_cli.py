@@ -119,3 +119,12 @@ def test_internal_errors_exit_1_with_one_line(monkeypatch, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 1
     assert err == ["cosim: internal error: RuntimeError: solver state corrupted (set COSIM_DEBUG=1 for a traceback)"]
+
+
+def test_run_refuses_to_replace_a_folder_that_is_not_a_result(tmp_path):
+    (tmp_path / "mycode.py").write_text("precious")
+    proc = cosim("run", REPO / "scenarios" / "roundabout.yaml", "--set", "duration_s=2", "--out", ".", cwd=tmp_path)
+    assert_user_error(proc, "current folder")
+    proc = cosim("run", REPO / "scenarios" / "roundabout.yaml", "--set", "duration_s=2", "--out", tmp_path)
+    assert_user_error(proc, "not a cosim result")
+    assert (tmp_path / "mycode.py").read_text() == "precious"

@@ -9,6 +9,7 @@ import textwrap
 import numpy as np
 import pytest
 
+from cosim.errors import OutputError
 from cosim.record import EpisodeLog, atomic_directory, write_npz_deterministic
 
 
@@ -33,18 +34,44 @@ def test_episode_log_rejects_ragged_rows():
 def test_atomic_directory_all_or_nothing(tmp_path):
     final = tmp_path / "out"
     with atomic_directory(final) as tmp:
-        (tmp / "x.txt").write_text("1")
+        (tmp / "summary.json").write_text("1")
         assert not final.exists()
-    assert (final / "x.txt").read_text() == "1"
+    assert (final / "summary.json").read_text() == "1"
     with pytest.raises(RuntimeError):
         with atomic_directory(final) as tmp:
-            (tmp / "x.txt").write_text("2")
+            (tmp / "summary.json").write_text("2")
             raise RuntimeError("boom")
-    assert (final / "x.txt").read_text() == "1"  # the old complete result survives
-    with atomic_directory(final) as tmp:
+    assert (final / "summary.json").read_text() == "1"  # the old complete result survives
+    with atomic_directory(final) as tmp:  # a rerun replaces a previous result whole
+        (tmp / "summary.json").write_text("3")
         (tmp / "y.txt").write_text("3")
-    assert sorted(p.name for p in final.iterdir()) == ["y.txt"]
+    assert sorted(p.name for p in final.iterdir()) == ["summary.json", "y.txt"]
     assert [p.name for p in tmp_path.iterdir()] == ["out"]
+
+
+def test_atomic_directory_never_replaces_what_is_not_a_result(tmp_path, monkeypatch):
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "code.py").write_text("precious")
+    with pytest.raises(OutputError, match="not a cosim result"):
+        with atomic_directory(mine):
+            pass
+    assert (mine / "code.py").read_text() == "precious"
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("precious")
+    with pytest.raises(OutputError, match="not a folder"):
+        with atomic_directory(a_file):
+            pass
+    monkeypatch.chdir(mine)
+    with pytest.raises(OutputError, match="current folder"):
+        with atomic_directory(tmp_path):
+            pass
+    assert a_file.read_text() == "precious" and (mine / "code.py").exists()
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    with atomic_directory(empty) as tmp:  # an empty folder is fine to fill
+        (tmp / "summary.json").write_text("{}")
+    assert (empty / "summary.json").exists()
 
 
 def test_kill_leaves_no_half_written_directory(tmp_path):
