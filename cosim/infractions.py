@@ -6,8 +6,10 @@ many frames is counted once):
 
 - collisions_vehicle: the subject's footprint overlaps another vehicle's (separating-axis test).
   Counted once per other actor id for the whole run, as in the released code.
-- offroad: the footprint leaves the drivable area (passenger lanes, internal lanes and junction
-  polygons) grown by `offroad_tolerance_m`. One count per excursion; re-arms once it is back on.
+- offroad: a wheel leaves the drivable area (passenger lanes, internal lanes and junction
+  polygons) grown by `offroad_tolerance_m`. Wheels, not the body's corners: in a tight turn the
+  overhang of a car that SUMO itself drives sweeps past the junction outline. One count per
+  excursion; re-arms once it is back on.
 - collisions_static: the footprint *centre* is more than `static_depth_m` outside the drivable
   area, i.e. the car has gone through the kerb into the static world (there is no 3-D world to
   collide with). One count per excursion, counted independently of offroad (an excursion that
@@ -162,7 +164,7 @@ class InfractionMonitor:
 
         collided = tuple(self._new_collisions(subject, others))
 
-        off = not bool(shapely.contains(rm.drivable_buffered(s.offroad_tolerance_m), footprint))
+        off = not bool(shapely.contains(rm.drivable_buffered(s.offroad_tolerance_m), _wheel_points(subject)))
         went_offroad = off and not self._was_offroad
         self._was_offroad = off
 
@@ -317,3 +319,19 @@ def _is_red(tls_states: Mapping[str, str], tls_id: str, link_index: int) -> bool
     if state is None or not (0 <= link_index < len(state)):
         return False
     return state[link_index] in RED_STATES
+
+
+# Axles sit this share of the length apart (a 4.7 m car with a 2.9 m wheelbase); tyres this far
+# inside the body's sides.
+WHEELBASE_FRACTION = 0.62
+TYRE_INSET_M = 0.1
+
+
+def _wheel_points(vehicle: VehicleState):
+    import shapely
+
+    c, s = math.cos(vehicle.yaw), math.sin(vehicle.yaw)
+    half_base = WHEELBASE_FRACTION * vehicle.length_m / 2.0
+    half_track = vehicle.width_m / 2.0 - TYRE_INSET_M
+    return shapely.MultiPoint([(vehicle.x + c * lon - s * lat, vehicle.y + s * lon + c * lat)
+                               for lon in (half_base, -half_base) for lat in (half_track, -half_track)])

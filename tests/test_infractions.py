@@ -268,3 +268,21 @@ def test_markings_of_a_road_on_another_level_are_not_invasions(tmp_path):
     for k, y in enumerate(np.linspace(-4.8, -1.6, 33)):
         below.update(k, car(95.0 + 0.5 * k, y))
     assert below.counts.lane_invasions == 1
+
+
+@pytest.mark.parametrize("network, seed", [("roundabout", 0), ("grid", 0), ("town", 1)])
+def test_a_car_that_sumo_drives_is_never_off_road(tmp_path, network, seed):
+    """SUMO keeps its own cars on the road: the monitor must agree (tight 90° corners included)."""
+    from cosim.networks import resolve_network
+    from cosim.scenario import scenario_from_dict
+    from cosim.traffic import Traffic
+
+    s = scenario_from_dict({"name": "t", "network": network, "seed": seed, "duration_s": 100.0})
+    net = resolve_network(network).path
+    monitor = InfractionMonitor(RoadMap.from_net(net))
+    with Traffic(s, net, tmp_path / "sumo.log") as traffic:
+        for frame in range(1000):
+            monitor.update(frame, traffic.target_state())
+            traffic.mirror_ego(traffic.ego_start)
+            traffic.step()
+    assert monitor.counts.offroad == 0 and monitor.counts.collisions_static == 0
