@@ -76,7 +76,8 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
             for frame in range(n_steps):
                 world = traffic.snapshot(frame, ego)
                 if world.target is None:
-                    status, frames_survived = _target_gone_status(traffic.status.state, frame, n_steps)
+                    status, frames_survived = _target_gone_status(traffic.status.state, frame, n_steps,
+                                                                  scenario.target.route == "random")
                     break
                 ego_events = ego_monitor.update(frame, world.ego, world.others + (world.target,), world.tls_states)
                 target_monitor.update(frame, world.target, world.others + (world.ego,), world.tls_states)
@@ -144,10 +145,10 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
                          frames=sensors.logged_frames if sensors else {})
 
 
-def _target_gone_status(state: str, frame: int, n_steps: int) -> tuple[str, int]:
-    if state == "target_arrived":  # the given route is done: nothing left to pursue
+def _target_gone_status(state: str, frame: int, n_steps: int, random_route: bool) -> tuple[str, int]:
+    if state == "target_arrived" and not random_route:  # the given route is done: nothing left to pursue
         return "completed", n_steps
-    return state, frame
+    return state, frame  # a random route that ran out, a teleport or a vanished target
 
 
 def _log_row(log: EpisodeLog, world: WorldSnapshot, ego: EgoState, u: Control, result, was_lost: bool,
@@ -176,7 +177,9 @@ def _track_row(track: EpisodeLog, world: WorldSnapshot) -> None:
 def _summarize(scenario, model, log, track, status, frames_survived, n_steps, ego_monitor, target_monitor,
                controller) -> dict:
     v_final = float(track["v"][-1]) if len(track.get("v", [])) else 0.0
-    end_gap_m = scenario.ego.length_m * (1.0 + scenario.controller.mpc.safe_distance_gain_per_mps * v_final)
+    mpc = scenario.controller.mpc
+    length_m = mpc.safe_distance_length_m or scenario.ego.length_m  # the MPC's L (0: the ego's length)
+    end_gap_m = length_m * (1.0 + mpc.safe_distance_gain_per_mps * v_final)
     summary = metrics.summarize_episode(
         ego_xyyaw=np.stack([log["ego_x"], log["ego_y"], log["ego_yaw"]], axis=1),
         ego_v=log["ego_v"], ego_controls=np.stack([log["throttle"], log["steer"]], axis=1),
@@ -206,7 +209,20 @@ def _progress_bar(total: int, name: str, enabled: bool):
 
     # A dup of the terminal's stderr: SUMO's stderr is redirected to its log while it runs.
     console = os.fdopen(os.dup(sys.stderr.fileno()), "w")
-    return tqdm(total=total, desc=name, unit="step", file=console, leave=False, dynamic_ncols=True)
+    return _ClosingBar(tqdm(total=total, desc=name, unit="step", file=console, leave=False, dynamic_ncols=True),
+                       console)
+
+
+class _ClosingBar:
+    def __init__(self, bar, console):
+        self._bar, self._console = bar, console
+
+    def update(self, n):
+        self._bar.update(n)
+
+    def close(self):
+        self._bar.close()
+        self._console.close()
 
 
 def _make_sensors(scenario: Scenario, net_path: Path, work_dir: Path):

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -285,8 +286,10 @@ def load_scenario(path: str | Path, overrides: typing.Sequence[str] | typing.Map
     """Read a scenario YAML, apply `a.b=value` overrides, resolve relative paths, validate."""
     path = Path(path)
     data = read_yaml_mapping(path, "scenario", "scenario keys at the top level")
-    data = apply_overrides(data, overrides)
     data = _resolve_paths(data, path.parent)
+    # Paths given as overrides are the caller's: relative to the current folder, not the YAML's.
+    items = overrides.items() if isinstance(overrides, typing.Mapping) else [parse_override(o) for o in overrides]
+    data = apply_overrides(data, {key: _resolve_override_path(key, value) for key, value in items})
     data.setdefault("source", str(path))
     return scenario_from_dict(data, source=str(path))
 
@@ -347,6 +350,17 @@ def apply_overrides(data: dict, overrides) -> dict:
     return data
 
 
+_PATH_KEYS = ("network", "output.dir", "controller.policy.checkpoint")
+
+
+def _resolve_override_path(key: str, value):
+    if key not in _PATH_KEYS or not isinstance(value, str) or not value:
+        return value
+    if key == "network" and (value.startswith("sumo:") or not _looks_like_path(value)):
+        return value
+    return str(Path(value).resolve())
+
+
 def _looks_like_path(value: str) -> bool:
     return value.endswith(".xml") or value.endswith(".xml.gz") or "/" in value or value.startswith(".")
 
@@ -383,6 +397,9 @@ class _Mismatch(Exception):
     pass
 
 
+_YAML11_EXPONENT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+$")
+
+
 def _convert(tp, value, path: str):
     origin = typing.get_origin(tp)
     if dataclasses.is_dataclass(tp):
@@ -414,6 +431,8 @@ def _convert(tp, value, path: str):
             raise _Mismatch
         return value
     if tp is float:
+        if isinstance(value, str) and _YAML11_EXPONENT.match(value):
+            value = float(value)  # PyYAML (YAML 1.1) reads 1e9 as a string; YAML 1.2 as a number
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise _Mismatch
         if value != value or value in (float("inf"), float("-inf")):

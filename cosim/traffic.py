@@ -88,6 +88,7 @@ class Traffic:
         self._tls_ids: tuple[str, ...] = ()
         self._forced_tls: dict[str, tuple[str, Optional[float]]] = {}  # tls -> (program, release time)
         self.status = TrafficStatus("running", 0.0)
+        self._t0 = 0.0
         self.teleports = 0
 
     # ------------------------------------------------------------------ lifecycle
@@ -208,6 +209,7 @@ class Traffic:
         self._plan_background_traffic()
         self._brake_phase = {i: ("pending", 0.0) for i in range(len(t.brakes))}
         ts.simulationStep()
+        self._t0 = ts.simulation.getTime()
         if TARGET_ID not in ts.vehicle.getIDList():
             raise RouteError(f"target.route: SUMO could not insert the target on edge {self._route[0]!r}; see {self.log_path}")
 
@@ -314,7 +316,8 @@ class Traffic:
     # ------------------------------------------------------------------ per step
     @property
     def time_s(self) -> float:
-        return self._ts.simulation.getTime()
+        """Episode time: 0 at frame 0 (SUMO has already made the insertion step by then)."""
+        return self._ts.simulation.getTime() - self._t0
 
     def mirror_ego(self, ego: EgoState) -> None:
         """Place our ego into SUMO (front bumper reference) so that traffic sees and reacts to it."""
@@ -328,7 +331,7 @@ class Traffic:
 
     def step(self) -> None:
         ts = self._ts
-        now = ts.simulation.getTime()
+        now = self.time_s
         while self._traffic_arrivals and self._traffic_arrivals[-1] <= now:
             self._traffic_arrivals.pop()
             self._add_background_vehicle()
@@ -346,11 +349,11 @@ class Traffic:
         if self.status.state == "running":
             teleported = TARGET_ID in ts.simulation.getStartingTeleportIDList()
             if teleported:
-                self.status = TrafficStatus("target_teleported", ts.simulation.getTime())
+                self.status = TrafficStatus("target_teleported", self.time_s)
             elif TARGET_ID in ts.simulation.getArrivedIDList():
-                self.status = TrafficStatus("target_arrived", ts.simulation.getTime())
+                self.status = TrafficStatus("target_arrived", self.time_s)
             elif TARGET_ID not in ts.vehicle.getIDList():
-                self.status = TrafficStatus("target_vanished", ts.simulation.getTime())
+                self.status = TrafficStatus("target_vanished", self.time_s)
         self.teleports += ts.simulation.getStartingTeleportNumber()
 
     def _extend_route(self) -> None:

@@ -54,3 +54,35 @@ def test_losing_the_target_ends_the_episode_and_the_target_drives_on(tmp_path, s
     assert int(r.log["lost"].sum()) == 3
     assert len(r.target_track["x"]) == 300  # the whole duration, for the distance-based RC
     assert r.summary["route_completion_distance"] < 0.2
+
+
+def test_scripted_brake_lands_on_its_episode_time(tmp_path, scenario_dict):
+    s = scenario_from_dict(scenario_dict(duration_s=12.0, target={"brakes": [{"at_s": 8.0, "decel_mps2": 6.0}]}))
+    log = run_episode(s, tmp_path).log
+    k = int(np.flatnonzero(np.isclose(log["time_s"], 8.0))[0])
+    v = log["target_v"]
+    assert v[k] >= v[k - 1] - 0.2  # not yet braking at 7.9 s and 8.0 s
+    assert v[k + 1] == pytest.approx(v[k] - 6.0 * 0.1, abs=0.05)  # the step from 8.0 s on decelerates
+
+
+def test_target_gone_statuses():
+    from cosim.loop import _target_gone_status
+
+    assert _target_gone_status("target_arrived", 40, 100, random_route=False) == ("completed", 100)
+    assert _target_gone_status("target_arrived", 40, 100, random_route=True) == ("target_arrived", 40)
+    assert _target_gone_status("target_teleported", 40, 100, random_route=True) == ("target_teleported", 40)
+
+
+def test_vanished_target_ends_the_run_with_its_status(tmp_path, scenario_dict):
+    s = scenario_from_dict(scenario_dict(duration_s=10.0))
+
+    def remove_target(world, _images):
+        if world.frame == 30:
+            import libsumo
+
+            libsumo.vehicle.remove("target")
+
+    r = run_episode(s, tmp_path, frame_hook=remove_target)
+    assert r.status == "target_vanished"
+    assert r.summary["route_completion"] == pytest.approx(31 / 100)
+    assert len(r.log["frame"]) == 31

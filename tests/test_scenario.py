@@ -119,3 +119,21 @@ def test_documented_defaults_are_the_real_defaults():
     documented = yaml.safe_load(block)
     assert scenario_from_dict(documented) == scenario_from_dict({"name": "example", "network": "roundabout"})
     assert documented == scenario_from_dict({"name": "example", "network": "roundabout"}).to_dict()
+
+
+def test_exponent_numbers_are_numbers(tmp_path):
+    s = load_scenario(write(tmp_path, "name: x\nnetwork: roundabout\nduration_s: 1e2\nstep_s: 5e-2\n"))
+    assert s.duration_s == 100.0 and s.step_s == 0.05
+    with pytest.raises(ScenarioError, match="duration_s: expected a number, got '1e'"):
+        load_scenario(write(tmp_path, "name: x\nnetwork: roundabout\nduration_s: 1e\n"))
+
+
+def test_path_overrides_are_relative_to_the_current_folder(tmp_path, monkeypatch):
+    sub = tmp_path / "scen"
+    sub.mkdir()
+    p = write(sub, "name: x\nnetwork: roundabout\n")
+    monkeypatch.chdir(tmp_path)
+    s = load_scenario(p, ["network=nets/a.net.xml", "output.dir=out/run1"])
+    assert s.network == str(tmp_path / "nets" / "a.net.xml")
+    assert s.output.dir == str(tmp_path / "out" / "run1")
+    assert load_scenario(p, {"network": "sumo:DRT"}).network == "sumo:DRT"
