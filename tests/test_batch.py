@@ -140,7 +140,7 @@ def test_every_episode_is_validated_up_front_and_errors_name_the_episode():
         suite_from_dict({"base": ROUNDABOUT, "matrix": {"seed": [0, 1], "perturbation.level": [0.1, 9.0]}},
                         source="bad.yaml")
     text = str(info.value)
-    assert "2 of 4 episodes are invalid" in text
+    assert "2 of 4 episodes are invalid" in text and "\n" not in text
     assert f"episode {episode_id({'seed': 0, 'perturbation.level': 9.0})}" in text
     assert "perturbation.level: must be in [0, 5], got 9.0" in text
     with pytest.raises(NetworkError, match="did you mean 'roundabout'"):

@@ -151,9 +151,10 @@ def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<s
                 continue
             specs.append(EpisodeSpec(len(specs), eid, overrides, scenario, config_hash(scenario)))
     if errors:
-        more = f"\n  … and {len(errors) - _MAX_ERRORS_SHOWN} more" if len(errors) > _MAX_ERRORS_SHOWN else ""
-        raise ScenarioError(f"{source}: {len(errors)} of {len(errors) + len(specs)} episodes are invalid:\n  "
-                            + "\n  ".join(errors[:_MAX_ERRORS_SHOWN]) + more)
+        more = f"; … and {len(errors) - _MAX_ERRORS_SHOWN} more" if len(errors) > _MAX_ERRORS_SHOWN else ""
+        # One line, as every user error: the first few episodes' reasons, separated by semicolons.
+        raise ScenarioError(f"{source}: {len(errors)} of {len(errors) + len(specs)} episodes are invalid: "
+                            + "; ".join(errors[:_MAX_ERRORS_SHOWN]) + more)
     _check_networks(specs, source)
     return Suite(name=name, source=source, episodes=tuple(specs), varying_keys=tuple(varying),
                  timeout_s=timeout_s, recycle_after=recycle_after, description=description,
