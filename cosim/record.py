@@ -11,6 +11,7 @@ import json
 import os
 import shutil
 import zipfile
+from xml.sax.saxutils import quoteattr
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator
@@ -154,7 +155,7 @@ def write_sumocfg(path: Path, net_path: Path, step_s: float, seed: int, duration
     text = f"""<?xml version="1.0" encoding="UTF-8"?>
 <configuration>
     <input>
-        <net-file value="{net_path}"/>
+        <net-file value={quoteattr(str(net_path))}/>
     </input>
     <time>
         <begin value="0"/>

@@ -290,8 +290,7 @@ def load_scenario(path: str | Path, overrides: typing.Sequence[str] | typing.Map
     # Paths given as overrides are the caller's: relative to the current folder, not the YAML's.
     items = overrides.items() if isinstance(overrides, typing.Mapping) else [parse_override(o) for o in overrides]
     data = apply_overrides(data, {key: _resolve_override_path(key, value) for key, value in items})
-    data.setdefault("source", str(path))
-    return scenario_from_dict(data, source=str(path))
+    return dataclasses.replace(scenario_from_dict(data, source=str(path)), source=str(path))
 
 
 def read_yaml_mapping(path: Path, what: str, expected: str) -> dict:
@@ -454,13 +453,13 @@ def _convert_checked(tp, value, path: str):
 
 def _build(cls, data: dict, prefix: str):
     hints = typing.get_type_hints(cls)
-    fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    fields = {f.name: f for f in dataclasses.fields(cls) if f.init and f.name != "source"}  # source: set by the loader
     kwargs = {}
     for key, value in data.items():
         dotted = f"{prefix}{key}"
         if key not in fields:
-            close = difflib.get_close_matches(str(key), [k for k in fields if k != "source"], n=1, cutoff=0.5)
-            hint = f"; did you mean '{prefix}{close[0]}'?" if close else f"; valid keys: {', '.join(k for k in fields if k != 'source')}"
+            close = difflib.get_close_matches(str(key), list(fields), n=1, cutoff=0.5)
+            hint = f"; did you mean '{prefix}{close[0]}'?" if close else f"; valid keys: {', '.join(fields)}"
             raise FieldError(dotted, f"unknown key{hint}")
         kwargs[key] = _convert_checked(hints[key], value, dotted)
     missing = [name for name, f in fields.items() if name not in kwargs

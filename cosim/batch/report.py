@@ -154,7 +154,7 @@ def _figure_rc_vs_perturbation(ok, path: Path) -> Optional[Path]:
     axes[0].set_ylabel("route completion (mean ± std)")
     axes[0].legend(title="controller")
     fig.tight_layout()
-    fig.savefig(path)
+    _save_atomically(fig, path)
     return path
 
 
@@ -205,7 +205,7 @@ def _figure_speed_ranges(suite: Suite, records: Mapping[str, dict], path: Path) 
     axes[1].set_title("acceleration difference")
     axes[0].legend(title="controller")
     fig.tight_layout()
-    fig.savefig(path)
+    _save_atomically(fig, path)
     return path
 
 
@@ -279,4 +279,10 @@ def _html(suite, facts, tables, figures, failures, episodes, out_dir) -> str:
 def _atomic_write(path: Path, text: str) -> None:
     tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
     tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def _save_atomically(fig, path: Path) -> None:
+    tmp = Path(path).with_name(f".{Path(path).name}.tmp-{os.getpid()}.png")
+    fig.savefig(tmp)
     os.replace(tmp, path)
