@@ -9,7 +9,7 @@ many frames is counted once):
 - offroad: a wheel leaves the drivable area (passenger lanes, internal lanes and junction
   polygons) grown by `offroad_tolerance_m`. Wheels, not the body's corners: in a tight turn the
   overhang of a car that SUMO itself drives sweeps past the junction outline. One count per
-  excursion; re-arms once it is back on.
+  excursion; an excursion ends after `offroad_rearm_frames` frames back on the road.
 - collisions_static: the footprint *centre* is more than `static_depth_m` outside the drivable
   area, i.e. the car has gone through the kerb into the static world (there is no 3-D world to
   collide with). One count per excursion, counted independently of offroad (an excursion that
@@ -55,8 +55,13 @@ class InfractionSettings:
     marking_chain_gap_m: float = 4.0
     marking_max_angle_deg: float = 60.0
     marking_roles: tuple[str, ...] = ("lane_divider", "road_edge", "centre_line")
+    # An off-road excursion ends only after this many frames back on the road, so that a wheel
+    # flickering over the edge is one excursion, not several.
+    offroad_rearm_frames: int = 10
 
     def __post_init__(self):
+        if not isinstance(self.offroad_rearm_frames, int) or self.offroad_rearm_frames < 1:
+            raise FieldError("offroad_rearm_frames", f"must be an integer >= 1, got {self.offroad_rearm_frames!r}")
         for name in ("offroad_tolerance_m", "static_depth_m", "divider_exit_grace_m", "marking_chain_gap_m",
                      "marking_max_angle_deg"):
             value = getattr(self, name)
@@ -142,6 +147,7 @@ class InfractionMonitor:
         self.events: list[InfractionEvent] = []
         self._collided: set[str] = set()
         self._was_offroad = False
+        self._on_road_frames = 0
         self._was_deep_offroad = False
         self._prev_chains: set[int] = set()
         self._prev_xy: Optional[tuple[float, float]] = None
@@ -166,7 +172,8 @@ class InfractionMonitor:
 
         off = not bool(shapely.contains(rm.drivable_buffered(s.offroad_tolerance_m), _wheel_points(subject)))
         went_offroad = off and not self._was_offroad
-        self._was_offroad = off
+        self._on_road_frames = 0 if off else self._on_road_frames + 1
+        self._was_offroad = off or (self._was_offroad and self._on_road_frames < s.offroad_rearm_frames)
 
         centre = shapely.Point(subject.x, subject.y)
         deep = not bool(shapely.contains(rm.drivable_buffered(s.static_depth_m), centre))

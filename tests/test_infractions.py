@@ -87,9 +87,10 @@ def test_dividers_chained_across_a_plain_node_count_once(tmp_path):
 
 def test_offroad_once_per_excursion_and_static_when_deep(straight):
     # right road edge at y=-6.4. Excursion 1: centre 10 m beyond it (off-road + static collision);
-    # excursion 2: centre 0.5 m beyond it (footprint 1.4 m out: off-road only)
+    # excursion 2: centre 0.5 m beyond it (wheels out: off-road only), flickering back on for
+    # 3 frames, which is still the same excursion (re-arming needs 10 frames on the road)
     mon = InfractionMonitor(straight)
-    ys = [-4.8] * 3 + [-16.4] * 5 + [-4.8] * 3 + [-6.9] * 4 + [-4.8]
+    ys = [-4.8] * 3 + [-16.4] * 5 + [-4.8] * 10 + [-6.9] * 2 + [-4.8] * 3 + [-6.9] * 2 + [-4.8]
     for k, y in enumerate(ys):
         ev = mon.update(k, car(100.0, y))
         if k == 3:
@@ -98,7 +99,7 @@ def test_offroad_once_per_excursion_and_static_when_deep(straight):
             assert not ev.any  # still off: no new event
     assert mon.counts.offroad == 2
     assert mon.counts.collisions_static == 1
-    assert [e.kind for e in mon.events] == ["collision_static", "offroad", "offroad", "lane_invasion"]
+    assert [e.kind for e in mon.events if e.kind != "lane_invasion"] == ["collision_static", "offroad", "offroad"]
     assert not straight.is_on_road(car(100.0, -16.4).box())
 
 
