@@ -70,7 +70,7 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
     wall_start = time.perf_counter()
     bar = _progress_bar(n_steps, scenario.name, progress)
     try:
-        with Traffic(scenario, net.path, Path(work_dir) / "sumo.log") as traffic:
+        with Traffic(scenario, net.path, Path(work_dir) / "sumo.log", random_edges=roadmap.passenger_core) as traffic:
             ego = traffic.ego_start
             frame = 0
             for frame in range(n_steps):

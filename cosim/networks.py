@@ -298,6 +298,11 @@ def strong_components(path: Path | str, vclass: str = "passenger") -> list[froze
         net = sumolib.net.readNet(str(path), withInternal=False)
     except Exception as exc:  # sumolib raises SAX errors and others on bad files
         raise NetworkError(f"{path} cannot be read as a SUMO network: {exc}") from None
+    return components_of_net(net, vclass)
+
+
+def components_of_net(net, vclass: str = "passenger") -> list[frozenset[str]]:
+    """strong_components for an already parsed sumolib net (with or without internal lanes)."""
     edges = drivable_edges(net, vclass)
     ids = {e.getID() for e in edges}
     succ: dict[str, list[str]] = {}

@@ -205,7 +205,13 @@ class RoadMap:
         tls_links, stop_lines = _build_signals(net, lane_by_id)
         edge_nodes = {e.getID(): (e.getFromNode().getID(), e.getToNode().getID())
                       for e in net.getEdges(withInternal=False) if e.getFunction() == ""}
-        return cls(lanes, junctions, markings, tls_links, stop_lines, source=path, edge_nodes=edge_nodes)
+        from .networks import components_of_net
+
+        components = components_of_net(net)
+        roadmap = cls(lanes, junctions, markings, tls_links, stop_lines, source=path, edge_nodes=edge_nodes)
+        # Edges of the largest strongly connected part for passenger cars: random routes stay in it.
+        roadmap.passenger_core = components[0] if components else frozenset()
+        return roadmap
 
     def _grade_separated_edges(self) -> dict[str, frozenset[str]]:
         """marking id -> edges whose lanes its line crosses without sharing a node with its edge.

@@ -71,11 +71,15 @@ class TrafficStatus:
 class Traffic:
     """Owns the SUMO simulation: start, step, mirror the ego, read the world, close (idempotent)."""
 
-    def __init__(self, scenario: Scenario, net_path: Path, log_path: Path):
+    def __init__(self, scenario: Scenario, net_path: Path, log_path: Path,
+                 random_edges: Optional[frozenset[str]] = None):
+        """`random_edges`: where random routes may go (default: the network's largest strongly
+        connected part, computed here; the loop passes the road map's, parsed once already)."""
         self.scenario = scenario
         self.net_path = Path(net_path)
         self.log_path = Path(log_path)
         self.rng = np.random.default_rng([scenario.seed, 1])
+        self._random_edges = random_edges
         self._ts = None
         self._route: list[str] = []
         self._random_route = scenario.target.route == "random"
@@ -168,7 +172,7 @@ class Traffic:
             raise RouteError(f"{self.net_path}: network has no edge that passenger cars may use")
         # Random routes stay in the largest strongly connected part, so that they can always go on
         # (real OSM networks have one-way stubs and islands).
-        core = _largest_component(self.net_path)
+        core = self._random_edges if self._random_edges is not None else _largest_component(self.net_path)
         if core:
             self._passenger_edges = [e for e in self._passenger_edges if e in core]
         self._tls_ids = tuple(sorted(ts.trafficlight.getIDList()))
