@@ -10,7 +10,7 @@ from .errors import CosimError, ScenarioError, UserError
 from .scenario import Scenario, load_scenario
 
 __all__ = ["CosimError", "ScenarioError", "UserError", "Scenario", "load_scenario", "run", "run_episode",
-           "EpisodeResult"]
+           "EpisodeResult", "Episode", "StepResult", "Control"]
 __version__ = "0.1.0"
 
 
@@ -24,4 +24,12 @@ def __getattr__(name):
         from . import loop
 
         return getattr(loop, name)
+    if name in ("Episode", "StepResult"):
+        from . import episode
+
+        return getattr(episode, name)
+    if name == "Control":
+        from .ego import Control
+
+        return Control
     raise AttributeError(f"module 'cosim' has no attribute {name!r}")

@@ -56,7 +56,7 @@ def bench_mpc(steps: int = 300, network: str = "roundabout", slsqp_steps: int = 
 
 
 def bench_render(steps: int = 60, network: str = "", **_) -> dict:
-    from render.bench import bench_render as _bench
+    from cosim.render.bench import bench_render as _bench
 
     return _bench(n_frames=steps) if not network or network == "roundabout" else _bench(networks=(network,), n_frames=steps)
 
@@ -65,3 +65,47 @@ def bench_batch(steps: int = 0, network: str = "", **_) -> dict:
     from .batch import bench_batch as _bench
 
     return _bench()
+
+
+def bench_env(steps: int = 1000, network: str = "roundabout", repeats: int = 3, **_) -> dict:
+    """Gymnasium env steps per second for `state` and `image` observations, replaying a fixed action
+    sequence (the MPC's controls of the same seed, recorded first, untimed) so the episode runs its
+    full length; resets are counted in. Also the share of step time by stage."""
+    import time
+
+    import gymnasium
+
+    from . import env as _env  # noqa: F401  (registers cosim/Pursuit-v0)
+    from .loop import run_episode
+
+    scenario = _bench_scenario(network, steps)
+    with tempfile.TemporaryDirectory() as tmp:
+        log = run_episode(scenario, Path(tmp)).log
+    actions = np.stack([log["throttle"], log["steer"]], axis=1).astype(np.float32)
+    out = {"bench": "env", "network": network, "steps_per_episode": int(len(actions)), "repeats": repeats,
+           "machine": platform.machine(), "python": platform.python_version()}
+    for kind in ("state", "image"):
+        env = gymnasium.make("cosim/Pursuit-v0", scenario=scenario, observation=kind, disable_env_checker=True)
+        rates, shares = [], []
+        try:
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                env.reset(seed=scenario.seed)
+                n = 0
+                for a in actions:
+                    _, _, terminated, truncated, _ = env.step(a)
+                    n += 1
+                    if terminated or truncated:
+                        break
+                wall = time.perf_counter() - t0
+                rates.append(n / wall)
+                stages = dict(env.unwrapped._episode.stage_s)
+                stages["other"] = max(0.0, wall - sum(stages.values()))
+                shares.append({k: v / wall for k, v in stages.items()})
+        finally:
+            env.close()
+        best = int(np.argsort(rates)[len(rates) // 2])
+        out[f"{kind}_steps_per_s_median"] = round(float(np.median(rates)), 1)
+        out[f"{kind}_steps_per_s_all"] = [round(r, 1) for r in rates]
+        out[f"{kind}_stage_share"] = {k: round(v, 3) for k, v in shares[best].items()}
+    return out

@@ -35,7 +35,7 @@ def _parser() -> argparse.ArgumentParser:
     rd.add_argument("--out", type=Path, default=None)
 
     b = sub.add_parser("bench", help="benchmarks printing one JSON line")
-    b.add_argument("what", choices=["mpc", "render", "batch"])
+    b.add_argument("what", choices=["mpc", "render", "batch", "env"])
     b.add_argument("--json", action="store_true", help="print JSON (the default; kept for scripts)")
     b.add_argument("--steps", type=int, default=300)
     b.add_argument("--network", default="roundabout")
@@ -114,7 +114,7 @@ def _cmd_run(args) -> int:
 
 def _cmd_render(args) -> int:
     from .scenario import load_scenario
-    from .sensors import render_moment
+    from .loop import render_moment
 
     scenario = load_scenario(args.scenario, list(args.overrides))
     out = args.out or Path("renders") / scenario.name
@@ -126,7 +126,8 @@ def _cmd_render(args) -> int:
 def _cmd_bench(args) -> int:
     from . import bench
 
-    fn = {"mpc": bench.bench_mpc, "render": bench.bench_render, "batch": bench.bench_batch}[args.what]
+    fn = {"mpc": bench.bench_mpc, "render": bench.bench_render, "batch": bench.bench_batch,
+          "env": bench.bench_env}[args.what]
     result = fn(steps=args.steps, network=args.network)
     print(json.dumps(result, sort_keys=True))
     return 0

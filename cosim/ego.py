@@ -12,7 +12,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .errors import FieldError, ScenarioError
+from .errors import FieldError
+from .interfaces import DynamicsModel
 
 # Lateral slip left by a perturbation impulse decays with this time constant (tyre grip).
 SLIP_DECAY_S = 0.5
@@ -87,7 +88,16 @@ def _advance_slip(state: EgoState, dt: float) -> tuple[float, float, float, floa
     return state.slip_vx * dt, state.slip_vy * dt, state.slip_vx * decay, state.slip_vy * decay
 
 
-class PaperModel:
+def paper_kinematics(x: float, y: float, yaw: float, v: float, throttle: float, steer: float, dt: float,
+                     p: PaperModelParams) -> tuple[float, float, float, float]:
+    """The paper's equations (Sec. III-A), the one place they are written: no clipping, no slip."""
+    return (x + v * math.cos(yaw) * dt,
+            y + v * math.sin(yaw) * dt,
+            yaw + v * p.steer_gain_rad * steer / p.length_m * dt,
+            v + p.accel_per_throttle_mps2 * throttle * dt - p.drag_per_s * v * dt)
+
+
+class PaperModel(DynamicsModel):
     name = "paper"
     throttle_bounds = (0.0, 1.0)
 
@@ -103,12 +113,9 @@ class PaperModel:
         thr = float(np.clip(u.throttle, 0.0, 1.0))
         steer = float(np.clip(u.steer, -1.0, 1.0))
         dx, dy, svx, svy = _advance_slip(s, dt)
-        v_next = max(0.0, s.v + p.accel_per_throttle_mps2 * thr * dt - p.drag_per_s * s.v * dt)
-        return EgoState(
-            x=s.x + s.v * math.cos(s.yaw) * dt + dx,
-            y=s.y + s.v * math.sin(s.yaw) * dt + dy,
-            yaw=s.yaw + s.v * p.steer_gain_rad * steer / p.length_m * dt,
-            v=v_next, steer_rad=steer * p.steer_gain_rad, slip_vx=svx, slip_vy=svy)
+        x, y, yaw, v = paper_kinematics(s.x, s.y, s.yaw, s.v, thr, steer, dt, p)
+        return EgoState(x=x + dx, y=y + dy, yaw=yaw, v=max(0.0, v), steer_rad=steer * p.steer_gain_rad,
+                        slip_vx=svx, slip_vy=svy)
 
     def linearize(self, x: np.ndarray, u: np.ndarray, dt: float):
         """Jacobians of the discrete step at (x=[x,y,yaw,v], u=[throttle,steer]): x' ≈ A x + B u + c."""
@@ -133,14 +140,7 @@ class PaperModel:
         return A, B, f - A @ x - B @ u
 
     def _f(self, x: np.ndarray, u: np.ndarray, dt: float) -> np.ndarray:
-        p = self.p
-        _, _, yaw, v = x
-        return np.array([
-            x[0] + v * math.cos(yaw) * dt,
-            x[1] + v * math.sin(yaw) * dt,
-            yaw + v * p.steer_gain_rad * u[1] / p.length_m * dt,
-            v + p.accel_per_throttle_mps2 * u[0] * dt - p.drag_per_s * v * dt,
-        ])
+        return np.array(paper_kinematics(x[0], x[1], x[2], x[3], u[0], u[1], dt, self.p))
 
     def inverse(self, xs: np.ndarray, ys: np.ndarray, yaws: np.ndarray, vs: np.ndarray, dt: float) -> np.ndarray:
         """Controls (N-1, 2) that make this model reproduce the given trajectory, clipped to bounds."""
@@ -155,7 +155,7 @@ class PaperModel:
         return np.stack([np.clip(thr, 0.0, 1.0), np.clip(steer, -1.0, 1.0)], axis=1)
 
 
-class BicycleModel:
+class BicycleModel(DynamicsModel):
     name = "bicycle"
     throttle_bounds = (-1.0, 1.0)
 
@@ -229,9 +229,16 @@ def apply_impulse(state: EgoState, impulse_x_ns: float, impulse_y_ns: float, mas
     return replace(state, v=max(0.0, state.v + along), slip_vx=state.slip_vx + lat_x, slip_vy=state.slip_vy + lat_y)
 
 
+def make_paper_model(params: PaperModelParams, _context=None) -> "PaperModel":
+    return PaperModel(params)
+
+
+def make_bicycle_model(params: BicycleParams, _context=None) -> "BicycleModel":
+    return BicycleModel(params)
+
+
 def make_model(kind: str, params):
-    if kind == "paper":
-        return PaperModel(params)
-    if kind == "bicycle":
-        return BicycleModel(params)
-    raise ScenarioError(f"ego.model: unknown model {kind!r}; expected 'paper' or 'bicycle'")
+    """The ego model registered as `kind` (cosim.registry, kind 'dynamics')."""
+    from .registry import get
+
+    return get("dynamics", kind, field="ego.model").create(params, None)

@@ -98,8 +98,8 @@ def sumo_network_folders() -> list[str]:
     return sorted(d.name for d in game.iterdir() if d.is_dir() and _net_files(d))
 
 
-def _looks_like_path(spec: str) -> bool:
-    # Same rule as the scenario loader, which makes such specs absolute before they get here.
+def looks_like_path(spec: str) -> bool:
+    """Whether a network spec names a file rather than a built-in network (the one rule for it)."""
     return spec.endswith((".xml", ".xml.gz")) or "/" in spec or "\\" in spec or spec.startswith(".")
 
 
@@ -157,7 +157,7 @@ def resolve_network(spec: str) -> NetworkRef:
     spec = spec.strip()
     if spec.startswith(SUMO_PREFIX):
         return _resolve_sumo(spec)
-    if _looks_like_path(spec):
+    if looks_like_path(spec):
         path = Path(spec).expanduser()
         if not path.exists():
             raise NetworkError(f"network file not found: {spec}")
@@ -299,6 +299,25 @@ def strong_components(path: Path | str, vclass: str = "passenger") -> list[froze
     except Exception as exc:  # sumolib raises SAX errors and others on bad files
         raise NetworkError(f"{path} cannot be read as a SUMO network: {exc}") from None
     return components_of_net(net, vclass)
+
+
+_largest_cache: dict[tuple[str, float, str], frozenset[str]] = {}
+
+
+def largest_component(path: Path | str, vclass: str = "passenger") -> frozenset[str]:
+    """Edges of the largest strongly connected component (cached per file and mtime): the one
+    definition of where random routes may go."""
+    path = Path(path)
+    key = (str(path), path.stat().st_mtime, vclass)
+    if key not in _largest_cache:
+        _largest_cache[key] = largest_component_of_net(None, vclass, components=strong_components(path, vclass))
+    return _largest_cache[key]
+
+
+def largest_component_of_net(net, vclass: str = "passenger", components=None) -> frozenset[str]:
+    """largest_component for an already parsed sumolib net (or for its components, largest first)."""
+    components = components_of_net(net, vclass) if components is None else components
+    return components[0] if components else frozenset()
 
 
 def components_of_net(net, vclass: str = "passenger") -> list[frozenset[str]]:

@@ -205,12 +205,11 @@ class RoadMap:
         tls_links, stop_lines = _build_signals(net, lane_by_id)
         edge_nodes = {e.getID(): (e.getFromNode().getID(), e.getToNode().getID())
                       for e in net.getEdges(withInternal=False) if e.getFunction() == ""}
-        from .networks import components_of_net
+        from .networks import largest_component_of_net
 
-        components = components_of_net(net)
         roadmap = cls(lanes, junctions, markings, tls_links, stop_lines, source=path, edge_nodes=edge_nodes)
         # Edges of the largest strongly connected part for passenger cars: random routes stay in it.
-        roadmap.passenger_core = components[0] if components else frozenset()
+        roadmap.passenger_core = largest_component_of_net(net)
         return roadmap
 
     def _grade_separated_edges(self) -> dict[str, frozenset[str]]:

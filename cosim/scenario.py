@@ -20,6 +20,7 @@ import yaml
 from .controllers.config import MPCConfig
 from .ego import BicycleParams, PaperModelParams
 from .errors import FieldError, ScenarioError
+from .networks import looks_like_path
 
 
 @dataclass(frozen=True)
@@ -102,21 +103,161 @@ class EgoConfig:
 
 @dataclass(frozen=True)
 class PolicyConfig:
-    """A learned controller (arrives with the learning issue)."""
+    """The learned controller (learning/): PoseCNN + ControlMLP checkpoints (folders or .pt files).
 
-    checkpoint: str = ""
+    With `pose` empty the ControlMLP is fed the perceived pose (ground truth by default): the
+    paper's "GT pose → ControlMLP" variant."""
+
+    pose: str = ""
+    control: str = ""
+
+    def check_in_use(self) -> None:
+        if not self.control:
+            raise FieldError("control", "controller.type 'policy' needs a ControlMLP checkpoint (policy.control)")
 
 
 @dataclass(frozen=True)
-class ControllerConfig:
-    type: Literal["mpc", "mpc_slsqp", "policy"] = "mpc"  # mpc_slsqp: the released SLSQP formulation
-    perception: Literal["ground_truth"] = "ground_truth"
-    mpc: MPCConfig = MPCConfig()
-    policy: PolicyConfig = PolicyConfig()
+class PoseCNNConfig:
+    """Perception by the learned PoseCNN on the policy camera (the paper's "PoseCNN → MPC")."""
+
+    checkpoint: str = ""
+
+    def check_in_use(self) -> None:
+        if not self.checkpoint:
+            raise FieldError("checkpoint", "perception.type 'pose_cnn' needs a PoseCNN checkpoint")
+
+
+class _Sections:
+    """Config sections keyed by registered name (`controller.mpc`, `sensors.camera`, ...).
+
+    Which names exist comes from `cosim.registry`, so a new component type adds its section there.
+    Sections that are not given take their dataclass defaults."""
+
+    KIND: typing.ClassVar[str] = ""
+
+    def section(self, name: str):
+        given = dict(self.sections)
+        if name in given:
+            return given[name]
+        from . import registry
+
+        cls = registry.sections(self.KIND).get(name)
+        if cls is None:
+            raise KeyError(f"no {self.KIND} config section {name!r}")
+        return cls()
+
+    def __getattr__(self, name: str):
+        if name.startswith("_") or name in ("sections", "type"):
+            raise AttributeError(name)
+        from . import registry
+
+        if name in registry.sections(self.KIND):
+            return self.section(name)
+        raise AttributeError(f"{type(self).__name__} has no attribute or section {name!r}")
+
+    @classmethod
+    def _parse_sections(cls, data: dict, prefix: str, skip: tuple[str, ...]) -> tuple:
+        from . import registry
+
+        known = registry.sections(cls.KIND)
+        out = []
+        for key, value in data.items():
+            if key in skip:
+                continue
+            if key not in known:
+                options = [*skip, *known]
+                close = difflib.get_close_matches(str(key), options, n=1, cutoff=0.5)
+                hint = f"; did you mean '{prefix}{close[0]}'?" if close else f"; valid keys: {', '.join(options)}"
+                raise FieldError(f"{prefix}{key}", f"unknown key{hint}")
+            out.append((key, _convert_checked(known[key], value, f"{prefix}{key}")))
+        return tuple(sorted(out, key=lambda kv: kv[0]))
+
+    def _plain_sections(self) -> dict:
+        return {name: _plain(dataclasses.asdict(cfg)) for name, cfg in self.sections}
+
+
+@dataclass(frozen=True)
+class ComponentConfig(_Sections):
+    """A pluggable component: `type` picks the registry entry; the other keys are config sections.
+
+    The component's own section (e.g. `mpc` for type `mpc`) is always present, with defaults."""
+
+    type: str = ""
+    sections: tuple = ()
+    DEFAULT_TYPE: typing.ClassVar[str] = ""
+    OPTIONAL: typing.ClassVar[bool] = False  # may be type 'none' (no component)
 
     def __post_init__(self):
-        if self.type == "policy" and not self.policy.checkpoint:
-            raise FieldError("policy.checkpoint", "controller.type 'policy' needs a checkpoint path")
+        from . import registry
+
+        if not isinstance(self.type, str) or not self.type:
+            raise FieldError("type", f"must name a {self.KIND} type, got {self.type!r}")
+        if self.OPTIONAL and self.type == "none":
+            return
+        entry = registry.get(self.KIND, self.type)
+        if entry.section is not None:
+            if entry.section not in dict(self.sections):
+                object.__setattr__(self, "sections", tuple(sorted(
+                    (*self.sections, (entry.section, entry.config())), key=lambda kv: kv[0])))
+            own = self.section(entry.section)
+            check = getattr(own, "check_in_use", None)
+            if check is not None:
+                try:
+                    check()
+                except FieldError as exc:
+                    raise FieldError(f"{entry.section}.{exc.field}", exc.detail) from None
+
+    @property
+    def enabled(self) -> bool:
+        return self.type != "none"
+
+    @property
+    def params(self):
+        """The component's own config section (None if its type has none)."""
+        from . import registry
+
+        if not self.enabled:
+            return None
+        entry = registry.get(self.KIND, self.type)
+        return self.section(entry.section) if entry.section else None
+
+    @classmethod
+    def _from_mapping(cls, data: dict, prefix: str):
+        kind = data.get("type", cls.DEFAULT_TYPE)
+        if not isinstance(kind, str):
+            raise FieldError(f"{prefix}type", f"expected a string, got {kind!r}")
+        return cls(type=kind, sections=cls._parse_sections(data, prefix, ("type",)))
+
+    def to_dict(self) -> dict:
+        return {"type": self.type, **self._plain_sections()}
+
+
+@dataclass(frozen=True)
+class ControllerConfig(ComponentConfig):
+    """The controller that drives: `type` is a registered controller (mpc, mpc_slsqp, policy, ...)."""
+
+    type: str = "mpc"
+    KIND: typing.ClassVar[str] = "controller"
+    DEFAULT_TYPE: typing.ClassVar[str] = "mpc"
+
+
+@dataclass(frozen=True)
+class ExpertConfig(ComponentConfig):
+    """A second controller that sees the same observation; its control is logged as the label, never applied."""
+
+    type: str = "none"
+    KIND: typing.ClassVar[str] = "controller"
+    DEFAULT_TYPE: typing.ClassVar[str] = "none"
+    OPTIONAL: typing.ClassVar[bool] = True
+
+
+@dataclass(frozen=True)
+class PerceptionConfig(ComponentConfig):
+    """Where the controller's target pose comes from: ground_truth, pose_cnn, ..."""
+
+    type: str = "ground_truth"
+    KIND: typing.ClassVar[str] = "perception"
+    DEFAULT_TYPE: typing.ClassVar[str] = "ground_truth"
 
 
 @dataclass(frozen=True)
@@ -182,8 +323,21 @@ class CameraConfig:
     draw_distance_m: float = 300.0  # radius on the ground beyond which nothing is drawn
     detail_distance_m: float = 120.0  # poles, trunks, kerbs and markings only within this radius
     bonnet: bool = False  # draw the ego's own bonnet in its cameras
+    # which cameras of the rig are rendered each step (main, policy, stereo_left, stereo_right, left, right)
+    views: tuple[str, ...] = ("main",)
 
     def __post_init__(self):
+        from .render.camera import CAMERA_NAMES  # numpy only: no GL at import
+
+        if not self.views:
+            raise FieldError("views", "must name at least one camera")
+        for i, view in enumerate(self.views):
+            if view not in CAMERA_NAMES:
+                close = difflib.get_close_matches(view, CAMERA_NAMES, n=1, cutoff=0.5)
+                hint = f"; did you mean {close[0]!r}?" if close else f"; cameras: {', '.join(CAMERA_NAMES)}"
+                raise FieldError(f"views[{i}]", f"unknown camera {view!r}{hint}")
+        if len(set(self.views)) != len(self.views):
+            raise FieldError("views", f"lists a camera twice: {list(self.views)}")
         if self.width_px < 8 or self.height_px < 8:
             raise FieldError("width_px", f"image must be at least 8x8 px, got {self.width_px}x{self.height_px}")
         if not 1 <= self.fov_deg < 179:
@@ -217,8 +371,34 @@ class CameraConfig:
 
 
 @dataclass(frozen=True)
-class SensorsConfig:
-    camera: CameraConfig = CameraConfig()
+class SensorsConfig(_Sections):
+    """Sensors by registered name (`sensors.camera`, ...); each section has `enabled`."""
+
+    sections: tuple = ()
+    KIND: typing.ClassVar[str] = "sensor"
+
+    def __post_init__(self):  # every registered sensor has its section (defaults: disabled)
+        from . import registry
+
+        given = dict(self.sections)
+        full = {name: given.get(name, cls()) for name, cls in registry.sections(self.KIND).items()}
+        object.__setattr__(self, "sections", tuple(sorted(full.items(), key=lambda kv: kv[0])))
+
+    @classmethod
+    def _from_mapping(cls, data: dict, prefix: str):
+        return cls(sections=cls._parse_sections(data, prefix, ()))
+
+    def to_dict(self) -> dict:
+        from . import registry
+
+        return {name: _plain(dataclasses.asdict(self.section(name))) for name in registry.sections(self.KIND)}
+
+    def enabled_names(self) -> tuple[str, ...]:
+        return tuple(name for name, cfg in self.sections if getattr(cfg, "enabled", False))
+
+    def with_section(self, name: str, config) -> "SensorsConfig":
+        rest = tuple(kv for kv in self.sections if kv[0] != name)
+        return SensorsConfig(tuple(sorted((*rest, (name, config)), key=lambda kv: kv[0])))
 
 
 @dataclass(frozen=True)
@@ -238,10 +418,12 @@ class Scenario:
     target: TargetConfig = TargetConfig()
     traffic: TrafficConfig = TrafficConfig()
     ego: EgoConfig = EgoConfig()
-    controller: ControllerConfig = ControllerConfig()
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    expert: ExpertConfig = field(default_factory=ExpertConfig)
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     perturbation: PerturbationConfig = PerturbationConfig()
     metrics: MetricsConfig = MetricsConfig()
-    sensors: SensorsConfig = SensorsConfig()
+    sensors: SensorsConfig = field(default_factory=SensorsConfig)
     output: OutputConfig = OutputConfig()
     source: str = field(default="", compare=False)  # the YAML file it came from, for messages
 
@@ -267,12 +449,14 @@ class Scenario:
         return int(round(self.duration_s / self.step_s))
 
     def to_dict(self) -> dict:
-        data = dataclasses.asdict(self)
-        data.pop("source")
-        return _plain(data)
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self) if f.name != "source"}
 
 
 def _plain(value):
+    if hasattr(value, "to_dict"):
+        return value.to_dict()
+    if dataclasses.is_dataclass(value):
+        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
     if isinstance(value, dict):
         return {k: _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
@@ -349,33 +533,40 @@ def apply_overrides(data: dict, overrides) -> dict:
     return data
 
 
-_PATH_KEYS = ("network", "output.dir", "controller.policy.checkpoint")
+# Keys whose values are paths: relative to the YAML file that wrote them (to the current folder for
+# --set). "*" matches one component name (controller, expert, perception).
+PATH_KEYS = ("network", "output.dir", "*.policy.pose", "*.policy.control", "*.pose_cnn.checkpoint")
+
+
+def is_path_key(dotted: str) -> bool:
+    parts = dotted.split(".")
+    for pattern in PATH_KEYS:
+        pp = pattern.split(".")
+        if len(pp) == len(parts) and all(a == "*" or a == b for a, b in zip(pp, parts)):
+            return True
+    return False
+
+
+def resolve_path_value(key: str, value, base: Path):
+    """`value` made absolute against `base` if `key` is a path key and the value a relative path."""
+    if not is_path_key(key) or not isinstance(value, str) or not value:
+        return value
+    if key == "network" and (value.startswith("sumo:") or not looks_like_path(value)):
+        return value
+    return str((Path(base) / value).resolve())
 
 
 def _resolve_override_path(key: str, value):
-    if key not in _PATH_KEYS or not isinstance(value, str) or not value:
-        return value
-    if key == "network" and (value.startswith("sumo:") or not _looks_like_path(value)):
-        return value
-    return str(Path(value).resolve())
+    return resolve_path_value(key, value, Path.cwd())
 
 
-def _looks_like_path(value: str) -> bool:
-    return value.endswith(".xml") or value.endswith(".xml.gz") or "/" in value or value.startswith(".")
-
-
-def _resolve_paths(data: dict, base: Path) -> dict:
-    net = data.get("network")
-    if isinstance(net, str) and not net.startswith("sumo:") and _looks_like_path(net):
-        data["network"] = str((base / net).resolve())
-    out = data.get("output")
-    if isinstance(out, dict) and isinstance(out.get("dir"), str) and out["dir"]:
-        out["dir"] = str((base / out["dir"]).resolve())
-    ctrl = data.get("controller")
-    if isinstance(ctrl, dict) and isinstance(ctrl.get("policy"), dict):
-        ckpt = ctrl["policy"].get("checkpoint")
-        if isinstance(ckpt, str) and ckpt:
-            ctrl["policy"]["checkpoint"] = str((base / ckpt).resolve())
+def _resolve_paths(data: dict, base: Path, prefix: str = "") -> dict:
+    for key, value in data.items():
+        dotted = f"{prefix}{key}"
+        if isinstance(value, dict):
+            _resolve_paths(value, base, f"{dotted}.")
+        else:
+            data[key] = resolve_path_value(dotted, value, base)
     return data
 
 
@@ -452,6 +643,13 @@ def _convert_checked(tp, value, path: str):
 
 
 def _build(cls, data: dict, prefix: str):
+    if hasattr(cls, "_from_mapping"):  # registry-backed sections (controller, expert, perception, sensors)
+        try:
+            return cls._from_mapping(data, prefix)
+        except FieldError as exc:
+            if exc.field.startswith(prefix):
+                raise
+            raise FieldError(f"{prefix}{exc.field}", exc.detail) from None
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if f.init and f.name != "source"}  # source: set by the loader
     kwargs = {}

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import os
 import sys
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
@@ -18,6 +19,7 @@ import numpy as np
 from .ego import EgoState
 from .errors import RouteError, SumoError
 from .geometry import sumo_angle_to_yaw, yaw_to_sumo_angle
+from .networks import largest_component
 from .scenario import Scenario
 from .world import VehicleState, WorldSnapshot
 
@@ -32,18 +34,6 @@ FORCE_GREEN_WITHIN_M = 60.0
 FORCE_GREEN_HOLD_S = 5.0
 
 _live_instance: Optional["Traffic"] = None
-_component_cache: dict[tuple[str, float], frozenset[str]] = {}
-
-
-def _largest_component(net_path: Path) -> frozenset[str]:
-    """Edges of the largest strongly connected component (cached per file and mtime)."""
-    from .networks import strong_components
-
-    key = (str(net_path), net_path.stat().st_mtime)
-    if key not in _component_cache:
-        components = strong_components(net_path)
-        _component_cache[key] = components[0] if components else frozenset()
-    return _component_cache[key]
 
 
 def _libsumo():
@@ -115,16 +105,18 @@ class Traffic:
         args = [sumo_binary(), "-n", str(self.net_path), "--seed", str(s.seed), "--step-length", str(s.step_s),
                 "--log", str(self.log_path), "--no-step-log", "true", "--duration-log.disable", "true",
                 "--collision.action", "none", "--begin", "0", "--device.rerouting.probability", "0"]
-        self._silence_stderr()
+        self._open_stderr_log()
         try:
-            ts.start(args)
+            with self._quiet():
+                ts.start(args)
         except Exception as exc:
-            self._restore_stderr()
+            self._close_stderr_log()
             raise SumoError(f"{self.net_path}: SUMO failed to start ({exc}); see {self.log_path}") from None
         self._ts = ts
         _live_instance = self
         try:
-            self._setup()
+            with self._quiet():
+                self._setup()
         except BaseException:
             self.close()
             raise
@@ -133,29 +125,41 @@ class Traffic:
         global _live_instance
         if self._ts is not None:
             try:
-                self._ts.close()
+                with self._quiet():
+                    self._ts.close()
             except Exception:
                 pass
             self._ts = None
-        self._restore_stderr()
+        self._close_stderr_log()
         if _live_instance is self:
             _live_instance = None
 
-    def _silence_stderr(self) -> None:
-        """SUMO's C++ warnings bypass --log's console switch: send fd 2 to a log file while it runs."""
-        sys.stderr.flush()
+    # SUMO's C++ warnings bypass --log's console switch: fd 2 goes to a log file, but only while
+    # libsumo runs, so that the caller's own errors (a notebook, a Gymnasium agent) stay visible.
+    def _open_stderr_log(self) -> None:
+        self._log_fd = os.open(self.log_path.with_name(self.log_path.stem + ".stderr.log"),
+                               os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
         self._saved_stderr = os.dup(2)
-        fd = os.open(self.log_path.with_name(self.log_path.stem + ".stderr.log"), os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
-        os.dup2(fd, 2)
-        os.close(fd)
 
-    def _restore_stderr(self) -> None:
-        saved = getattr(self, "_saved_stderr", None)
-        if saved is not None:
+    def _close_stderr_log(self) -> None:
+        for name in ("_log_fd", "_saved_stderr"):
+            fd = getattr(self, name, None)
+            if fd is not None:
+                os.close(fd)
+                setattr(self, name, None)
+
+    @contextmanager
+    def _quiet(self):
+        if getattr(self, "_log_fd", None) is None:
+            yield
+            return
+        sys.stderr.flush()
+        os.dup2(self._log_fd, 2)
+        try:
+            yield
+        finally:
             sys.stderr.flush()
-            os.dup2(saved, 2)
-            os.close(saved)
-            self._saved_stderr = None
+            os.dup2(self._saved_stderr, 2)
 
     # ------------------------------------------------------------------ set-up
     def _setup(self) -> None:
@@ -172,7 +176,7 @@ class Traffic:
             raise RouteError(f"{self.net_path}: network has no edge that passenger cars may use")
         # Random routes stay in the largest strongly connected part, so that they can always go on
         # (real OSM networks have one-way stubs and islands).
-        core = self._random_edges if self._random_edges is not None else _largest_component(self.net_path)
+        core = self._random_edges if self._random_edges is not None else largest_component(self.net_path)
         if core:
             self._passenger_edges = [e for e in self._passenger_edges if e in core]
         self._tls_ids = tuple(sorted(ts.trafficlight.getIDList()))
@@ -325,6 +329,10 @@ class Traffic:
 
     def mirror_ego(self, ego: EgoState) -> None:
         """Place our ego into SUMO (front bumper reference) so that traffic sees and reacts to it."""
+        with self._quiet():
+            self._mirror_ego(ego)
+
+    def _mirror_ego(self, ego: EgoState) -> None:
         ts = self._ts
         half = self.scenario.ego.length_m / 2.0
         fx, fy = ego.x + half * math.cos(ego.yaw), ego.y + half * math.sin(ego.yaw)
@@ -334,6 +342,11 @@ class Traffic:
             pass  # off the network: SUMO cannot place it; our own geometry still tracks it
 
     def step(self) -> None:
+        """One SUMO step (background arrivals, scripted brakes, route extension, forced greens first)."""
+        with self._quiet():
+            self._step()
+
+    def _step(self) -> None:
         ts = self._ts
         now = self.time_s
         while self._traffic_arrivals and self._traffic_arrivals[-1] <= now:

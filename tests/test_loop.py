@@ -66,7 +66,7 @@ def test_scripted_brake_lands_on_its_episode_time(tmp_path, scenario_dict):
 
 
 def test_target_gone_statuses():
-    from cosim.loop import _target_gone_status
+    from cosim.episode import _target_gone_status
 
     assert _target_gone_status("target_arrived", 40, 100, random_route=False) == ("completed", 100)
     assert _target_gone_status("target_arrived", 40, 100, random_route=True) == ("target_arrived", 40)

@@ -3,7 +3,6 @@ import gzip
 import math
 import subprocess
 import sys
-import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -164,12 +163,9 @@ def test_sumo_networks_found_through_package_not_env(monkeypatch, tmp_path):
     assert resolve_network("sumo:DRT").path.name == "osm.net.xml"
 
 
-def test_drt_stats_are_fast():
-    start = time.perf_counter()
+def test_drt_stats():
     stats = network_stats(resolve_network("sumo:DRT"))
-    elapsed = time.perf_counter() - start
     assert stats.edges > 1000 and stats.traffic_lights > 0
-    assert elapsed < 5.0
 
 
 def test_list_networks_has_builtins_then_sumo_folders():

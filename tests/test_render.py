@@ -9,6 +9,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
+
+from cosim.errors import FieldError
 import pytest
 
 from cosim.errors import RenderError
@@ -16,7 +18,7 @@ from cosim.scenario import CameraConfig
 from cosim.world import VehicleState, WorldSnapshot
 from render import camera as cam
 from render import meshes
-from render.frame import Frame
+from cosim.render.frame import Frame
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -85,7 +87,7 @@ def test_crop_resize_is_the_paper_crop_with_area_interpolation():
     d = cam.crop_resize(depth)
     assert d.dtype == np.float32 and np.isfinite(d).all()
     assert d[:, :63] == pytest.approx(4.0) and (d[:, 65:] == 0).all()  # no hit -> 0 after resizing
-    with pytest.raises(Exception):
+    with pytest.raises(FieldError, match="larger than the image"):
         cam.crop_resize(np.zeros((100, 100, 3), np.uint8))
 
 
@@ -156,7 +158,7 @@ def test_indexed_mesh_shares_identical_vertices_and_keeps_triangles():
 # ---------------------------------------------------------------------- scene geometry
 @pytest.fixture(scope="module")
 def straight_scene(straight_net, tmp_path_factory):
-    from render.scene import load_scene_geometry
+    from cosim.render.scene import load_scene_geometry
 
     cache = tmp_path_factory.mktemp("scene_cache")
     return load_scene_geometry(straight_net, seed=3, directory=cache), cache
@@ -166,7 +168,7 @@ def test_scene_objects_never_stand_on_the_drivable_area(straight_net, straight_s
     import shapely
 
     from cosim.roadmap import RoadMap
-    from render.scene import Z_PAVEMENT
+    from cosim.render.scene import Z_PAVEMENT
 
     geometry, _ = straight_scene
     drivable = RoadMap.from_net(straight_net).drivable
@@ -189,7 +191,7 @@ def test_scene_tiles_bound_their_triangles(straight_scene):
 
 
 def test_scene_cache_round_trip_and_keys(straight_net, straight_scene):
-    from render.scene import SCENE_VERSION, build_scene_geometry, cache_path, load_scene_geometry
+    from cosim.render.scene import SCENE_VERSION, build_scene_geometry, cache_path, load_scene_geometry
 
     geometry, cache = straight_scene
     path = cache_path(straight_net, 3, directory=cache)
@@ -208,7 +210,7 @@ def test_scene_cache_round_trip_and_keys(straight_net, straight_scene):
 
 
 def test_corrupt_cache_file_is_rebuilt(straight_net, tmp_path):
-    from render.scene import cache_path, load_scene_geometry
+    from cosim.render.scene import cache_path, load_scene_geometry
 
     path = cache_path(straight_net, 5, directory=tmp_path)
     path.write_bytes(b"not an npz")
@@ -217,7 +219,7 @@ def test_corrupt_cache_file_is_rebuilt(straight_net, tmp_path):
 
 
 def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
-    from render.scene import cache_dir
+    from cosim.render.scene import cache_dir
 
     monkeypatch.setenv("COSIM_CACHE_DIR", str(tmp_path))
     assert cache_dir() == tmp_path / "scenes"
@@ -229,7 +231,7 @@ def test_cache_dir_follows_the_environment(monkeypatch, tmp_path):
 def test_write_frame_images_round_trips_depth(tmp_path):
     import cv2
 
-    from render.io import write_frame_images
+    from cosim.render.io import write_frame_images
 
     rgb = np.zeros((20, 30, 3), np.uint8)
     rgb[:, :, 0] = 255
@@ -248,7 +250,7 @@ def test_write_frame_images_round_trips_depth(tmp_path):
 def test_episode_video_writes_an_mp4_atomically(straight_net, tmp_path):
     import imageio_ffmpeg
 
-    from render.video import EpisodeVideo
+    from cosim.render.video import EpisodeVideo
 
     out = tmp_path / "ep.mp4"
     rgb = np.full((64, 96, 3), 120, np.uint8)
@@ -279,7 +281,7 @@ def test_episode_video_writes_an_mp4_atomically(straight_net, tmp_path):
 
 
 def test_episode_video_map_only_and_bad_fps(straight_net, tmp_path):
-    from render.video import EpisodeVideo
+    from cosim.render.video import EpisodeVideo
 
     with pytest.raises(RenderError):
         EpisodeVideo(tmp_path / "x.mp4", 0.0, straight_net)
@@ -291,7 +293,7 @@ def test_episode_video_map_only_and_bad_fps(straight_net, tmp_path):
 
 # ---------------------------------------------------------------------- no GL at import
 def test_importing_render_starts_no_opengl():
-    code = ("import sys, render, render.session, render.video, render.io, render.bench, render.scene, render.gl;"
+    code = ("import sys, cosim.render, cosim.render.session, cosim.render.video, cosim.render.io, cosim.render.bench, cosim.render.scene, cosim.render.gl;"
             "import cosim; bad = [m for m in ('pyrender', 'OpenGL', 'torch') if m in sys.modules];"
             "assert not bad, bad")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=REPO)
@@ -299,7 +301,7 @@ def test_importing_render_starts_no_opengl():
 
 def test_missing_gl_raises_render_error_naming_the_fix():
     code = ("import os; os.environ.pop('PYOPENGL_PLATFORM', None)\n"
-            "import render.gl as g\n"
+            "import cosim.render.gl as g\n"
             "g._load_library = lambda names: None\n"
             "from cosim.errors import RenderError\n"
             "try:\n    g.select_platform()\nexcept RenderError as e:\n    print(e)\nelse:\n    raise SystemExit('no error')\n")

@@ -26,7 +26,7 @@ def _private_scene_cache(tmp_path_factory):
 
 
 def _session(net, camera, seed=0):
-    from render.session import RenderSession
+    from cosim.render.session import RenderSession
 
     try:
         return RenderSession(net, camera, seed)
@@ -54,7 +54,7 @@ def _ego(x=100.0, y=-1.6, yaw=0.0):
 
 
 def _background_mask(rgb):
-    from render.scene import FAR_GRASS, SKY
+    from cosim.render.scene import FAR_GRASS, SKY
 
     return np.all(rgb == SKY, axis=2) | np.all(rgb == FAR_GRASS, axis=2)
 
@@ -74,8 +74,8 @@ def _convex_fill(points_uv, shape):
 
 # ---------------------------------------------------------------------- depth
 def test_road_depth_equals_the_plane_analytic_within_1_percent(straight_net):  # noqa: F811
-    from render.camera import Intrinsics, Mount, camera_pose_world
-    from render.scene import ASPHALT
+    from cosim.render.camera import Intrinsics, Mount, camera_pose_world
+    from cosim.render.scene import ASPHALT
 
     k = Intrinsics.from_fov(320, 240, 90.0)
     pitch = math.radians(25.0)
@@ -95,7 +95,7 @@ def test_road_depth_equals_the_plane_analytic_within_1_percent(straight_net):  #
 
 
 def test_nothing_hit_is_inf_and_rgb_is_uint8(empty_world):
-    from render.camera import Intrinsics, Mount, camera_pose_world
+    from cosim.render.camera import Intrinsics, Mount, camera_pose_world
 
     k = Intrinsics.from_fov(160, 120, 60.0)
     pose = camera_pose_world(_ego(), Mount(height_m=2.3, pitch_rad=math.radians(-40.0)))  # looking up
@@ -107,7 +107,7 @@ def test_nothing_hit_is_inf_and_rgb_is_uint8(empty_world):
 # ---------------------------------------------------------------------- projection
 @pytest.mark.parametrize("ahead_m, lateral_m, yaw", [(6.0, 0.0, 0.0), (10.0, 0.5, 0.1), (12.0, 1.5, 0.4)])
 def test_target_pixels_fill_its_projected_box(empty_world, ahead_m, lateral_m, yaw):
-    from render.camera import world_to_camera_cv
+    from cosim.render.camera import world_to_camera_cv
 
     target = VehicleState("t", 100.0 + ahead_m, -1.6 + lateral_m, yaw, 5.0, 4.5, 1.8, 1.5, role="target")
     frame = empty_world.render(WorldSnapshot(0, 0.0, _ego(), target, ()))
@@ -122,7 +122,7 @@ def test_target_pixels_fill_its_projected_box(empty_world, ahead_m, lateral_m, y
 
 
 def test_side_view_of_a_car_stays_inside_its_box(empty_world):
-    from render.camera import world_to_camera_cv
+    from cosim.render.camera import world_to_camera_cv
 
     car = VehicleState("c", 108.0, 1.0, 1.57, 0.0, 4.3, 1.7, 1.4, color=(30, 60, 200))
     frame = empty_world.render(WorldSnapshot(0, 0.0, _ego(), None, (car,)))
@@ -153,7 +153,7 @@ def test_stereo_disparity_of_a_thin_object_is_f_b_over_z():
 def test_policy_camera_agrees_with_crop_resize_of_main(road_session):
     import cv2
 
-    from render.camera import camera_pose_world, crop_resize
+    from cosim.render.camera import camera_pose_world, crop_resize
 
     target = VehicleState("t", 115.0, -1.6, 0.0, 5.0, 4.5, 1.8, role="target")
     snap = WorldSnapshot(0, 0.0, _ego(), target, ())
@@ -206,7 +206,7 @@ def test_culling_draws_fewer_triangles_and_changes_no_pixel(road_session):
 
 
 def test_brake_lights_and_reused_car_nodes(empty_world):
-    from render.meshes import BRAKE_LIGHT
+    from cosim.render.meshes import BRAKE_LIGHT
 
     def shot(braking, others=()):
         target = VehicleState("t", 108.0, -1.6, 0.0, 5.0, 4.5, 1.8, role="target", braking=braking)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import time
 from pathlib import Path
 
 import numpy as np
@@ -171,11 +170,7 @@ def test_marking_continuity_links_consecutive_edges(tmp_path):
 
 
 def test_a10kw_parses_and_markings_line_up():
-    t0 = time.perf_counter()
-    rm = RoadMap._build(str(A10KW))  # uncached, to time the real parse
-    elapsed = time.perf_counter() - t0
-    print(f"A10KW: {elapsed:.2f} s, {len(rm.lanes)} lanes, {len(rm.junctions)} junctions, "
-          f"{len(rm.markings)} markings, {len(rm.stop_lines)} stop lines")
+    rm = RoadMap._build(str(A10KW))  # uncached: the real parse
     assert len(rm.junctions) > 100 and len(rm.markings) > 100 and rm.stop_lines
     assert any(ln.is_internal for ln in rm.lanes)
     # every divider lies half a lane width from both lanes it separates

@@ -1,5 +1,6 @@
 """Scenario loading: types, units, dotted-path errors, overrides, path resolution."""
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -39,7 +40,7 @@ def test_defaults_match_released_code():
 
 def test_config_is_frozen():
     s = scenario_from_dict({"name": "x", "network": "roundabout"})
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         s.seed = 3  # type: ignore[misc]
 
 
@@ -53,7 +54,7 @@ def test_config_is_frozen():
     ("name: x\nnetwork: roundabout\nstep_s: 0\n", "step_s: must be > 0"),
     ("name: x\nnetwork: roundabout\nego: {paper: {length_m: -1}}\n", "ego.paper.length_m: must be > 0"),
     ("name: x\nnetwork: roundabout\nego: {model: tank}\n", "ego.model: expected 'paper' or 'bicycle'"),
-    ("name: x\nnetwork: roundabout\ncontroller: {type: pid}\n", "controller.type: expected 'mpc' or 'mpc_slsqp' or 'policy', got 'pid'"),
+    ("name: x\nnetwork: roundabout\ncontroller: {type: pid}\n", "controller.type: unknown controller 'pid' (registered: 'mpc', 'mpc_slsqp', 'policy')"),
     ("name: x\nnetwork: roundabout\ntarget: {route: []}\n", "target.route: must be 'random' or a non-empty list"),
     ("name: x\nnetwork: roundabout\ntarget: {brakes: [{at_s: 500}]}\n", "target.brakes[0].at_s: 500.0 is after duration_s"),
     ("name: x\nnetwork: roundabout\nperturbation: {level: -0.1}\n", "perturbation.level: must be in [0, 5]"),

@@ -24,8 +24,9 @@ RECORD_COLUMNS = ("episode_id", "index", "batch_status", "status", "error", "wal
 def controller_label(scenario) -> str:
     """'mpc', or 'policy:<checkpoint stem>' (so that two checkpoints aggregate apart)."""
     c = scenario.controller
-    label = c.type if c.type != "policy" else f"policy:{Path(c.policy.checkpoint).stem}"
-    return label if c.perception == "ground_truth" else f"{label}/{c.perception}"
+    label = c.type if c.type != "policy" else f"policy:{Path(c.policy.control).stem}"
+    perception = scenario.perception.type
+    return label if perception == "ground_truth" else f"{label}/{perception}"
 
 
 def scenario_keys(spec: EpisodeSpec) -> dict[str, Any]:

@@ -29,12 +29,12 @@ from typing import Any, Mapping
 
 
 from ..errors import ScenarioError, UserError
-from ..scenario import Scenario, apply_overrides, load_scenario, read_yaml_mapping, scenario_from_dict
+from ..scenario import (Scenario, apply_overrides, load_scenario, read_yaml_mapping, resolve_path_value,
+                        scenario_from_dict)
 
 SUITE_KEYS = ("name", "description", "base", "set", "matrix", "episodes", "timeout_s", "recycle_after")
 DEFAULT_TIMEOUT_S = 1800.0
 DEFAULT_RECYCLE_AFTER = 20
-_PATH_KEYS = ("network", "controller.policy.checkpoint", "output.dir")
 _ID_READABLE_MAX = 60
 _MAX_ERRORS_SHOWN = 5
 
@@ -275,19 +275,9 @@ def _number(value, where: str, source: str) -> float:
     return float(value)
 
 
-def _looks_like_path(value: str) -> bool:
-    return value.endswith((".xml", ".xml.gz")) or "/" in value or value.startswith(".")
-
-
 def _resolve_paths(flat: dict[str, Any], base_dir: Path) -> dict[str, Any]:
     """Paths written in a suite are relative to the suite file (the base's own paths to the base's file)."""
-    out = {}
-    for key, value in flat.items():
-        if key in _PATH_KEYS and isinstance(value, str) and value and not value.startswith("sumo:") \
-                and (key != "network" or _looks_like_path(value)):
-            value = str((base_dir / value).resolve())
-        out[key] = value
-    return out
+    return {key: resolve_path_value(key, value, base_dir) for key, value in flat.items()}
 
 
 # ------------------------------------------------------------------------------------------------- ids

@@ -1,36 +1,18 @@
-"""Controllers share one protocol: `act(observation) -> Control`, plus `reset()`."""
+"""Controllers: `act(observation) -> Control`, `reset()`, `info()` (cosim.interfaces.Controller).
+
+Built from the registry by `controller.type` (or `expert.type`); each gets only its own section.
+"""
 
 from __future__ import annotations
 
-from typing import Protocol
+from ..interfaces import BuildContext, Controller
 
-from ..ego import Control
-from ..errors import ScenarioError
-from ..world import Observation
+__all__ = ["Controller", "make_controller"]
 
 
-class Controller(Protocol):
-    def act(self, obs: Observation) -> Control: ...
+def make_controller(config, context: BuildContext) -> Controller:
+    """The controller a `ControllerConfig` (or `ExpertConfig`) names, built with its own section."""
+    from ..registry import get
 
-    def reset(self) -> None: ...
-
-
-def make_controller(scenario, model) -> Controller:
-    kind = scenario.controller.type
-    if kind == "mpc":
-        from .mpc import MPCController
-
-        return MPCController(model, scenario.controller.mpc, scenario.step_s)
-    if kind == "mpc_slsqp":
-        from .slsqp import SLSQPController
-
-        if scenario.ego.model != "paper":
-            raise ScenarioError("controller.type: 'mpc_slsqp' (the released formulation) needs ego.model 'paper'")
-        return SLSQPController(scenario.ego.paper, scenario.controller.mpc, scenario.step_s)
-    if kind == "policy":
-        try:
-            from learning.policy import PolicyController  # type: ignore[import-not-found]
-        except ImportError:
-            raise ScenarioError("controller.type: 'policy' needs the learning package (not available in this version)") from None
-        return PolicyController.from_checkpoint(scenario.controller.policy.checkpoint, model)
-    raise ScenarioError(f"controller.type: unknown controller {kind!r}")
+    entry = get("controller", config.type, field="controller.type")
+    return entry.create(config.params, context)

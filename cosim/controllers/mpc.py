@@ -19,6 +19,7 @@ import numpy as np
 from ..ego import Control, EgoState
 from ..errors import SolverError
 from ..geometry import unwrap_near, wrap_angle
+from ..interfaces import Controller
 from ..world import Observation, VehicleState
 from .config import MPCConfig
 
@@ -65,7 +66,7 @@ class _Reference:
     min_gap: float  # centre distance the clearance term keeps: half of both lengths + clearance_m
 
 
-class MPCController:
+class MPCController(Controller):
     """act(observation) -> Control with a linearised MPC; solve() returns the whole plan.
 
     `model` is a PaperModel or BicycleModel (throttle_bounds, length_m, linearize(x, u, dt)).
@@ -103,6 +104,20 @@ class MPCController:
         self._plan: np.ndarray | None = None  # (H, 2) controls of the last accepted plan
         self._plan_age_s = 0.0  # simulation time consumed from that plan by fallbacks since it was made
         self._last_applied: np.ndarray | None = None  # (2,) the last command returned
+
+    def info(self) -> dict:
+        """mpc_ok goes to the log; the *_ms timings to timings.json (nan when nothing was solved)."""
+        r = self.last_result
+        if r is None:
+            return {"mpc_ok": True, "mpc_step_ms": math.nan, "solver_ms": math.nan}
+        return {"mpc_ok": bool(r.ok), "mpc_step_ms": r.solve_time_s * 1e3, "solver_ms": r.solver_time_s * 1e3}
+
+    def episode_stats(self) -> dict:
+        return {"mpc_failures": int(self.failures)}
+
+    def follow_distance_m(self, target_speed_mps: float) -> float:
+        """d_safe = L (1 + w1 v_ref): the centre gap the MPC aims for."""
+        return self.gap_length_m * (1.0 + self.config.safe_distance_gain_per_mps * target_speed_mps)
 
     def is_dpp(self) -> bool:
         return bool(self._problem.is_dcp(dpp=True))
@@ -623,3 +638,8 @@ def _model_steer_rate_limit(model) -> float:
     if rate and max_steer:
         return float(rate) / float(max_steer)
     return math.inf
+
+
+def make_mpc(config: MPCConfig, context) -> MPCController:
+    """Registry factory for `controller.type: mpc` (its section: controller.mpc)."""
+    return MPCController(context.model, config, context.step_s)

@@ -14,13 +14,15 @@ import time
 
 import numpy as np
 
-from ..ego import Control, EgoState, PaperModelParams
+from ..ego import Control, EgoState, PaperModel, PaperModelParams, paper_kinematics
+from ..errors import ScenarioError
+from ..interfaces import Controller
 from ..world import Observation, VehicleState
 from .config import MPCConfig
 from .mpc import MPCResult
 
 
-class SLSQPController:
+class SLSQPController(Controller):
     """Released formulation: decision vector H x (throttle, steer), bounds [0,1] x [-1,1], tol 1e-5."""
 
     def __init__(self, params: PaperModelParams, config: MPCConfig = MPCConfig(), step_s: float = 0.1):
@@ -45,6 +47,18 @@ class SLSQPController:
             return Control(0.0, 0.0)
         return self.solve(obs.ego, obs.target_estimate).control
 
+    def info(self) -> dict:
+        r = self.last_result
+        if r is None:
+            return {"mpc_ok": True, "mpc_step_ms": math.nan, "solver_ms": math.nan}
+        return {"mpc_ok": bool(r.ok), "mpc_step_ms": r.solve_time_s * 1e3, "solver_ms": r.solver_time_s * 1e3}
+
+    def episode_stats(self) -> dict:
+        return {"mpc_failures": int(self.failures)}
+
+    def follow_distance_m(self, target_speed_mps: float) -> float:
+        return self.p.length_m * (1.0 + self.config.safe_distance_gain_per_mps * target_speed_mps)
+
     def _cost(self, flat: np.ndarray, ego: EgoState, target: VehicleState) -> float:
         p, cfg = self.p, self.config
         dt = cfg.dt_s
@@ -55,10 +69,7 @@ class SLSQPController:
         d_safe = (tv * cfg.safe_distance_gain_per_mps + 1.0) * p.length_m
         cost = 0.0
         for k in range(len(u)):
-            x += v * math.cos(psi) * dt
-            y += v * math.sin(psi) * dt
-            psi += v * p.steer_gain_rad * u[k, 1] / p.length_m * dt
-            v += p.accel_per_throttle_mps2 * u[k, 0] * dt - p.drag_per_s * v * dt
+            x, y, psi, v = paper_kinematics(x, y, psi, v, u[k, 0], u[k, 1], dt, p)
             tx += tv * math.cos(tpsi) * dt
             ty += tv * math.sin(tpsi) * dt
             dx = d_safe * cfg.heading_blend * (math.cos(psi) + math.cos(tpsi))
@@ -86,3 +97,10 @@ class SLSQPController:
             cost=float(res.fun), solve_time_s=elapsed, solver_time_s=elapsed, iterations=int(res.nit),
             fallback=not np.all(np.isfinite(res.x)))
         return self.last_result
+
+
+def make_slsqp(config: MPCConfig, context) -> SLSQPController:
+    """Registry factory for `controller.type: mpc_slsqp` (reads controller.mpc; paper model only)."""
+    if not isinstance(context.model, PaperModel):
+        raise ScenarioError("controller.type: 'mpc_slsqp' (the released formulation) needs ego.model 'paper'")
+    return SLSQPController(context.model.p, config, context.step_s)

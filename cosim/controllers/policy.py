@@ -1,0 +1,18 @@
+"""`controller.type: policy`: the learned PoseCNN + ControlMLP (learning/, torch), adapted to the loop."""
+
+from __future__ import annotations
+
+from ..errors import UserError
+
+
+def make_policy(config, context):
+    """Registry factory: PoseCNN on the policy camera → ControlMLP, or perceived pose → ControlMLP
+    when `policy.pose` is empty. Checkpoints are checked here: a bad one is a one-line error."""
+    try:
+        from cosim.learning.policy import ControlOnlyController, PolicyController
+    except ImportError as exc:  # torch is a core dependency; a broken install names the fix
+        raise UserError(f"controller.type 'policy' needs torch, which cannot be imported ({exc}); reinstall with: pip install -e .") from None
+    bounds = (tuple(context.model.throttle_bounds), tuple(context.model.steer_bounds))
+    if config.pose:
+        return PolicyController(config.pose, config.control, bounds=bounds)
+    return ControlOnlyController(config.control, bounds=bounds)
