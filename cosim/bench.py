@@ -109,3 +109,17 @@ def bench_env(steps: int = 1000, network: str = "roundabout", repeats: int = 3, 
         out[f"{kind}_steps_per_s_all"] = [round(r, 1) for r in rates]
         out[f"{kind}_stage_share"] = {k: round(v, 3) for k, v in shares[best].items()}
     return out
+
+
+def bench_augment(steps: int = 7, network: str = "town", **_) -> dict:
+    """Novel views per second: the depth warp and exact re-rendering (learning.augment)."""
+    from .learning.augment import bench_augment as _bench
+
+    return _bench(steps=steps, network=network)
+
+
+def bench_policy(steps: int = 200, network: str = "", **_) -> dict:
+    """CNN+MLP inference frames per second on one image (learning.policy)."""
+    from .learning.policy import bench_policy_inference
+
+    return bench_policy_inference(frames=steps)

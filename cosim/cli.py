@@ -35,10 +35,51 @@ def _parser() -> argparse.ArgumentParser:
     rd.add_argument("--out", type=Path, default=None)
 
     b = sub.add_parser("bench", help="benchmarks printing one JSON line")
-    b.add_argument("what", choices=["mpc", "render", "batch", "env"])
+    b.add_argument("what", choices=["mpc", "render", "batch", "env", "augment", "policy"])
     b.add_argument("--json", action="store_true", help="print JSON (the default; kept for scripts)")
     b.add_argument("--steps", type=int, default=300)
     b.add_argument("--network", default="roundabout")
+
+    c = sub.add_parser("collect", help="MPC-labelled driving data from a suite (cameras, depth, world, labels)")
+    c.add_argument("suite", type=Path)
+    c.add_argument("--out", type=Path, required=True, help="dataset folder (resumable: rerun the same command)")
+    c.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
+    c.add_argument("--every", type=int, default=1, help="record every N-th control step (default 1)")
+    c.add_argument("--driver", default=None, metavar="CHECKPOINT_DIR",
+                   help="a learned policy drives (pose/ and control/ inside); the MPC labels (DAgger-style)")
+    c.add_argument("--backend", choices=["local", "ray"], default="local", help="default local")
+    c.add_argument("--no-progress", action="store_true")
+
+    d = sub.add_parser("data", help="inspect a dataset folder")
+    d.add_argument("what", choices=["info"])
+    d.add_argument("folder", type=Path)
+
+    a = sub.add_parser("augment", help="novel off-trajectory views of a collected dataset (128x128 + labels)")
+    a.add_argument("data", type=Path)
+    a.add_argument("--out", type=Path, required=True)
+    a.add_argument("--method", choices=["warp", "rerender", "none"], default="warp",
+                   help="warp: the paper's depth warp; rerender: exact offset views; none: on-trajectory only")
+    a.add_argument("--views-fast", type=int, default=32, help="views per frame when the target is > 6 m/s (32)")
+    a.add_argument("--views-slow", type=int, default=22, help="views per frame otherwise (22)")
+    a.add_argument("--seed", type=int, default=0)
+
+    ea = sub.add_parser("eval-augment", help="PSNR/SSIM of warp against rerender on collected frames")
+    ea.add_argument("data", type=Path)
+    ea.add_argument("--frames", type=int, default=6, help="moments to score (default 6)")
+    ea.add_argument("--figure", type=Path, default=None, help="also write the comparison figure (PNG)")
+    ea.add_argument("--json", action="store_true", help="print JSON (the default)")
+
+    t = sub.add_parser("train", help="train the PoseCNN or the ControlMLP on an augmented dataset")
+    t.add_argument("kind", choices=["pose", "control"])
+    t.add_argument("--data", type=Path, required=True)
+    t.add_argument("--out", type=Path, required=True, help="run folder (resumable: rerun the same command)")
+    t.add_argument("--epochs", type=int, default=120, help="default 120 (the released schedule)")
+    t.add_argument("--batch-size", type=int, default=256)
+    t.add_argument("--backbone", choices=["alexnet", "compact"], default="alexnet", help="pose only")
+    t.add_argument("--lr-milestones", type=int, nargs="*", default=[20, 75], help="epochs where lr drops")
+    t.add_argument("--max-minutes", type=float, default=None, help="stop cleanly after this long")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--no-progress", action="store_true")
 
     bt = sub.add_parser("batch", help="run a suite of episodes")
     bt.add_argument("suite", type=Path)
@@ -91,6 +132,8 @@ def _dispatch(args) -> int:
         from .batch import run_batch_cli
 
         return run_batch_cli(args)
+    if args.command in ("collect", "data", "augment", "eval-augment", "train"):
+        return _cmd_learning(args)
     raise AssertionError(args.command)
 
 
@@ -123,11 +166,48 @@ def _cmd_render(args) -> int:
     return 0
 
 
+def _cmd_learning(args) -> int:
+    if args.command == "collect":
+        from .learning.collect import collect
+
+        result = collect(args.suite, args.out, workers=args.workers, every_frames=args.every, driver=args.driver,
+                         backend=args.backend, progress=not args.no_progress)
+        print(json.dumps(result))
+        return 0 if not result["failed"] else 1
+    if args.command == "data":
+        from .learning.collect import data_info
+
+        print(json.dumps(data_info(args.folder), indent=1))
+        return 0
+    if args.command == "augment":
+        from .learning.augment import AugmentConfig
+        from .learning.pipeline import augment_dataset
+
+        cfg = AugmentConfig(views_fast=args.views_fast, views_slow=args.views_slow)
+        print(json.dumps(augment_dataset(args.data, args.out, args.method, cfg, seed=args.seed)))
+        return 0
+    if args.command == "eval-augment":
+        from .learning.pipeline import eval_augment
+
+        print(json.dumps(eval_augment(args.data, frames=args.frames, figure=args.figure), default=str))
+        return 0
+    from .learning.train import TrainConfig, train
+
+    milestones = tuple(args.lr_milestones)
+    factors = tuple(10.0 ** -(i + 1) if i < 1 else 10.0 ** -3 for i in range(len(milestones)))
+    cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone,
+                      lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
+                      seed=args.seed)
+    result = train(args.kind, args.data, args.out, cfg, progress=not args.no_progress)
+    print(json.dumps(result.__dict__ if hasattr(result, "__dict__") else result, default=str))
+    return 0
+
+
 def _cmd_bench(args) -> int:
     from . import bench
 
     fn = {"mpc": bench.bench_mpc, "render": bench.bench_render, "batch": bench.bench_batch,
-          "env": bench.bench_env}[args.what]
+          "env": bench.bench_env, "augment": bench.bench_augment, "policy": bench.bench_policy}[args.what]
     result = fn(steps=args.steps, network=args.network)
     print(json.dumps(result, sort_keys=True))
     return 0

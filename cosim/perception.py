@@ -33,7 +33,21 @@ def make_pose_cnn(config, _context: BuildContext) -> Perception:
         from cosim.learning.policy import PoseCNNPerception
     except ImportError as exc:
         raise UserError(f"perception.type 'pose_cnn' needs torch, which cannot be imported ({exc}); reinstall with: pip install -e .") from None
-    return PoseCNNPerception(config.checkpoint)
+    return _LearnedPerception(PoseCNNPerception(config.checkpoint))
+
+
+class _LearnedPerception(Perception):
+    def __init__(self, inner):
+        self.inner = inner
+
+    def observe(self, world, ego, sensor_data):
+        return self.inner.observe(world, ego, sensor_data)
+
+    def reset(self) -> None:
+        getattr(self.inner, "reset", lambda: None)()
+
+    def info(self):
+        return dict(getattr(self.inner, "info", dict)())
 
 
 def make_perception(config, context: BuildContext) -> Perception:

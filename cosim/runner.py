@@ -24,8 +24,17 @@ def run(scenario: Scenario, out_dir: Optional[Path | str] = None, progress: bool
     """
     final = Path(out_dir) if out_dir is not None else default_out_dir(scenario)
     with atomic_directory(final) as tmp:
-        result = run_episode(scenario, tmp, progress=progress)
+        recorder = None
+        if scenario.output.dataset:  # cosim collect: the frames and labels of every recorded step
+            from .learning.collect import DatasetRecorder
+
+            recorder = DatasetRecorder(scenario)
+        result = run_episode(scenario, tmp, progress=progress, frame_hook=recorder)
         write_episode(result, tmp)
+        if recorder is not None:
+            from .learning.collect import SHARD_NAME
+
+            recorder.write(tmp / SHARD_NAME, result.log)
     return result
 
 

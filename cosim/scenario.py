@@ -111,6 +111,9 @@ class PolicyConfig:
     pose: str = ""
     control: str = ""
 
+    def required_views(self) -> tuple[str, ...]:
+        return ("policy",) if self.pose else ()
+
     def check_in_use(self) -> None:
         if not self.control:
             raise FieldError("control", "controller.type 'policy' needs a ControlMLP checkpoint (policy.control)")
@@ -121,6 +124,9 @@ class PoseCNNConfig:
     """Perception by the learned PoseCNN on the policy camera (the paper's "PoseCNN → MPC")."""
 
     checkpoint: str = ""
+
+    def required_views(self) -> tuple[str, ...]:
+        return ("policy",)
 
     def check_in_use(self) -> None:
         if not self.checkpoint:
@@ -406,6 +412,12 @@ class OutputConfig:
     dir: str = ""  # empty: runs/<name> under the current directory
     video: bool = False
     plot: bool = True
+    dataset: bool = False  # also write dataset.npz (camera frames, depth, world, labels: cosim collect)
+    dataset_every_frames: int = 1
+
+    def __post_init__(self):
+        if self.dataset_every_frames < 1:
+            raise FieldError("dataset_every_frames", f"must be >= 1, got {self.dataset_every_frames}")
 
 
 @dataclass(frozen=True)
@@ -440,6 +452,15 @@ class Scenario:
             raise FieldError("duration_s", f"must be > 0, got {self.duration_s}")
         if self.duration_s < self.step_s:
             raise FieldError("duration_s", f"{self.duration_s} is shorter than one step ({self.step_s} s)")
+        camera = self.sensors.camera
+        for where, component in (("controller", self.controller), ("expert", self.expert),
+                                 ("perception", self.perception)):
+            needs = getattr(component.params, "required_views", lambda: ())()
+            missing = [v for v in needs if not (camera.enabled and v in camera.views)]
+            if missing:
+                raise FieldError("sensors.camera.views", f"{where}.type {component.type!r} reads the "
+                                 f"{missing[0]!r} camera: set sensors.camera.enabled: true and list {missing[0]!r} "
+                                 "in sensors.camera.views")
         for i, brake in enumerate(self.target.brakes):
             if brake.at_s > self.duration_s:
                 raise FieldError(f"target.brakes[{i}].at_s", f"{brake.at_s} is after duration_s {self.duration_s}")

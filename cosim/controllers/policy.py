@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from ..errors import UserError
+from ..interfaces import Controller
 
 
 def make_policy(config, context):
@@ -12,7 +13,23 @@ def make_policy(config, context):
         from cosim.learning.policy import ControlOnlyController, PolicyController
     except ImportError as exc:  # torch is a core dependency; a broken install names the fix
         raise UserError(f"controller.type 'policy' needs torch, which cannot be imported ({exc}); reinstall with: pip install -e .") from None
-    bounds = (tuple(context.model.throttle_bounds), tuple(context.model.steer_bounds))
+    bounds = {"throttle_bounds": tuple(context.model.throttle_bounds), "steer_bounds": tuple(context.model.steer_bounds)}
     if config.pose:
-        return PolicyController(config.pose, config.control, bounds=bounds)
-    return ControlOnlyController(config.control, bounds=bounds)
+        return LearnedController(PolicyController(config.pose, config.control, **bounds))
+    return LearnedController(ControlOnlyController(config.control, **bounds))
+
+
+class LearnedController(Controller):
+    """The torch policy behind the loop's Controller contract (act, reset, info)."""
+
+    def __init__(self, inner):
+        self.inner = inner
+
+    def act(self, obs):
+        return self.inner.act(obs)
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+    def info(self):
+        return dict(self.inner.info())

@@ -1,0 +1,170 @@
+"""`cosim augment DATA --out AUG --method warp|rerender`: collected frames → 128×128 training views.
+
+One augmented shard per collected episode, written atomically, so a killed run resumes where it
+stopped (finished shards are kept when the configuration is the same). The manifest, written last,
+records the method, the sampling, the source manifest's sha256 and the depth source.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from cosim.errors import UserError
+
+METHODS = ("warp", "rerender", "none")
+
+
+def _camera(manifest) -> "object":
+    from cosim.scenario import CameraConfig
+
+    cam = dict(manifest.extra.get("camera") or {})
+    if "views" in cam:
+        cam["views"] = tuple(cam["views"])
+    return CameraConfig(**cam)
+
+
+def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: int = 0,
+                    progress: bool = True) -> dict:
+    """Write AUG/shards/ep-XXXXX.npz (keys as learning.dataset's augmented format) and AUG/manifest.json."""
+    from cosim.render.camera import camera_rig, crop_resize
+
+    from .augment import AugmentConfig, relabel, rerender, sample_offsets, warp
+    from .collect import read_frames
+    from .dataset import Manifest, manifest_sha256, read_manifest, read_shard, write_manifest, write_shard
+
+    if method not in METHODS:
+        raise UserError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+    data_dir, out_dir = Path(data_dir), Path(out_dir)
+    source = read_manifest(data_dir)
+    if source.kind != "cosim-collected":
+        raise UserError(f"{data_dir}: not a collected dataset (manifest kind {source.kind!r}); run cosim collect")
+    cfg = config or AugmentConfig()
+    camera = _camera(source)
+    rig = camera_rig(camera)
+    main = rig["main"]
+    crop = camera.policy_crop_px
+    size = (camera.policy_width_px, camera.policy_height_px)
+    settings = {"method": method, "seed": seed, "augment": dataclasses.asdict(cfg),
+                "source_manifest_sha256": manifest_sha256(data_dir)}
+    key = hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:12]
+    shard_dir = out_dir / "shards"
+    shard_dir.mkdir(parents=True, exist_ok=True)
+    manifest = Manifest(kind="cosim-augmented")
+    by_id = {int(e["id"]): e for e in source.episodes}
+    sessions: dict = {}
+    views_done, t0, last_print = 0, time.monotonic(), 0.0
+    total = source.n
+    done_frames = 0
+    try:
+        for shard_info in source.shards:
+            ep_id = int(shard_info["episodes"][0])
+            ep = by_id[ep_id]
+            target = shard_dir / f"ep-{ep_id:05d}-{key}.npz"
+            if not target.is_file():
+                shard = read_shard(data_dir / shard_info["path"])
+                images, poses, speeds, controls, identity, frames = [], [], [], [], [], []
+                session = None
+                if method == "rerender":
+                    session = sessions.get((ep["network"], ep["seed"]))
+                    if session is None:
+                        for s in sessions.values():
+                            s.close()
+                        sessions.clear()
+                        from cosim.networks import resolve_network
+                        from cosim.render.session import RenderSession
+
+                        session = RenderSession(resolve_network(ep["network"]).path, camera, int(ep["seed"]))
+                        sessions[(ep["network"], ep["seed"])] = session
+                for i in range(len(shard["frame"])):
+                    rng = np.random.default_rng([seed, ep_id, int(shard["frame"][i])])
+                    pose, speed = shard["pose"][i].astype(float), shard["speeds"][i]
+                    offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
+                    f = read_frames(shard, i)
+                    if method == "warp":
+                        views = warp(f["main"], f["depth"], main.intrinsics, main.mount, offsets, out_size=size,
+                                     crop=crop).images
+                    elif method == "rerender":
+                        views = rerender(session, f["world"], offsets)
+                    else:
+                        views = crop_resize(f["main"], *crop, size_px=size)[None]
+                    images.append(views)
+                    poses.append(relabel(np.repeat(pose[None], len(offsets), 0), offsets))
+                    speeds.append(np.repeat(speed[None], len(offsets), 0))
+                    controls.append(np.repeat(shard["control"][i][None], len(offsets), 0))
+                    identity.append(np.all(offsets == 0.0, axis=1))
+                    frames.append(np.full(len(offsets), int(shard["frame"][i]), np.int32))
+                    views_done += len(offsets)
+                    done_frames += 1
+                    now = time.monotonic()
+                    if progress and now - last_print > 5.0:
+                        last_print = now
+                        rate = views_done / max(now - t0, 1e-9)
+                        print(f"cosim augment: {done_frames}/{total} frames, {views_done} views, "
+                              f"{rate:.0f} views/s", file=sys.stderr, flush=True)
+                n = sum(len(p) for p in poses)
+                write_shard(target, image=np.concatenate(images).astype(np.uint8),
+                            pose=np.concatenate(poses).astype(np.float32),
+                            speeds=np.concatenate(speeds).astype(np.float32),
+                            control=np.concatenate(controls).astype(np.float32),
+                            episode=np.full(n, ep_id, np.int32), frame=np.concatenate(frames),
+                            identity=np.concatenate(identity))
+            else:
+                done_frames += int(shard_info["n"])
+            import zipfile
+
+            with zipfile.ZipFile(target) as zf:
+                n = int(np.load(zf.open("frame.npy")).shape[0])
+            manifest.add_shard(str(target.relative_to(out_dir)), n, [ep_id])
+            manifest.add_episode(ep_id, ep["scenario"], ep["network"], int(ep["seed"]), int(ep["frames"]))
+    finally:
+        for s in sessions.values():
+            s.close()
+    manifest.extra.update(settings, depth_source=source.extra.get("depth_source", "ground_truth"),
+                          label_source=source.extra.get("label_source", ""), source=str(data_dir.resolve()))
+    write_manifest(out_dir, manifest)
+    wall = time.monotonic() - t0
+    return {"out": str(out_dir), "method": method, "views": manifest.n, "episodes": len(manifest.episodes),
+            "views_per_s_this_run": round(views_done / wall, 1) if views_done and wall > 0 else None}
+
+
+def eval_augment(data_dir, frames: int = 6, seed: int = 0, figure: Optional[str] = None) -> dict:
+    """PSNR/SSIM of warp vs rerender on collected moments (learning.eval_augment does the scoring)."""
+    from cosim.networks import resolve_network
+    from cosim.render.session import RenderSession
+
+    from . import eval_augment as ev
+    from .collect import read_frames
+    from .dataset import read_manifest, read_shard
+
+    data_dir = Path(data_dir)
+    source = read_manifest(data_dir)
+    camera = _camera(source)
+    by_id = {int(e["id"]): e for e in source.episodes}
+    rng = np.random.default_rng(seed)
+    picked = []
+    for shard_info in source.shards:
+        shard = read_shard(data_dir / shard_info["path"])
+        n = len(shard["frame"])
+        for i in sorted(rng.choice(n, size=min(n, max(1, frames // max(1, len(source.shards)))), replace=False)):
+            picked.append((by_id[int(shard_info["episodes"][0])], read_frames(shard, int(i))))
+    if not picked:
+        raise UserError(f"{data_dir}: the dataset has no frames")
+    ep = picked[0][0]
+    with RenderSession(resolve_network(ep["network"]).path, camera, int(ep["seed"])) as session:
+        samples = [(f["world"], f["main"], f["depth"]) for e, f in picked
+                   if e["network"] == ep["network"] and e["seed"] == ep["seed"]]
+        result = ev.evaluate(samples, session=session)
+        if figure:
+            world, rgb, depth = samples[0]
+            ev.save_figure(figure, session, world, rgb, depth)
+    result["frames"] = len(samples)
+    result["network"] = ep["network"]
+    return result
