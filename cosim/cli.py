@@ -61,7 +61,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="warp: the paper's depth warp; rerender: exact offset views; none: on-trajectory only")
     a.add_argument("--views-fast", type=int, default=32, help="views per frame when the target is > 6 m/s (32)")
     a.add_argument("--views-slow", type=int, default=22, help="views per frame otherwise (22)")
+    a.add_argument("--lateral-step", type=float, default=0.2, help="m between views of the lateral sweep (0.2)")
     a.add_argument("--seed", type=int, default=0)
+    a.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
 
     ea = sub.add_parser("eval-augment", help="PSNR/SSIM of warp against rerender on collected frames")
     ea.add_argument("data", type=Path)
@@ -183,16 +185,30 @@ def _cmd_learning(args) -> int:
         from .learning.augment import AugmentConfig
         from .learning.pipeline import augment_dataset
 
-        cfg = AugmentConfig(views_fast=args.views_fast, views_slow=args.views_slow)
-        print(json.dumps(augment_dataset(args.data, args.out, args.method, cfg, seed=args.seed)))
+        from .errors import FieldError
+
+        try:
+            cfg = AugmentConfig(views_fast=args.views_fast, views_slow=args.views_slow,
+                                lateral_step_m=args.lateral_step)
+        except FieldError as exc:
+            flag = {"views_fast": "--views-fast", "views_slow": "--views-slow",
+                    "lateral_step_m": "--lateral-step"}.get(exc.field, exc.field)
+            raise UserError(f"{flag}: {exc.detail}") from None
+        print(json.dumps(augment_dataset(args.data, args.out, args.method, cfg, seed=args.seed,
+                                          workers=args.workers)))
         return 0
     if args.command == "eval-augment":
         from .learning.pipeline import eval_augment
 
         print(json.dumps(eval_augment(args.data, frames=args.frames, figure=args.figure), default=str))
         return 0
+    from .learning.dataset import read_manifest
     from .learning.train import TrainConfig, train
 
+    kind = read_manifest(args.data).kind
+    if kind != "cosim-augmented":
+        raise UserError(f"{args.data}: a {kind} dataset; train reads what cosim augment writes "
+                        f"(cosim augment {args.data} --out AUG)")
     milestones = tuple(args.lr_milestones)
     factors = tuple(10.0 ** -(i + 1) if i < 1 else 10.0 ** -3 for i in range(len(milestones)))
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone,

@@ -331,6 +331,9 @@ class CameraConfig:
     bonnet: bool = False  # draw the ego's own bonnet in its cameras
     # which cameras of the rig are rendered each step (main, policy, stereo_left, stereo_right, left, right)
     views: tuple[str, ...] = ("main",)
+    # policy view = the paper's crop of the main image, area-resized (what collection and training see),
+    # instead of rendering the 128x128 crop directly (faster, but point-sampled)
+    policy_from_main: bool = False
 
     def __post_init__(self):
         from .render.camera import CAMERA_NAMES  # numpy only: no GL at import

@@ -20,8 +20,13 @@ class CameraSensor(Sensor):
         from .render.session import RenderSession
 
         self.config = config
-        self.views = tuple(dict.fromkeys((*config.views, *extra_views)))
-        self.names = tuple(n for v in self.views for n in (v, f"{v}_depth"))
+        wanted = tuple(dict.fromkeys((*config.views, *extra_views)))
+        self.names = tuple(n for v in wanted for n in (v, f"{v}_depth"))
+        self.policy_from_main = config.policy_from_main and "policy" in wanted
+        if self.policy_from_main:  # render main, crop and area-resize it: the training images' look
+            wanted = tuple(dict.fromkeys("main" if v == "policy" else v for v in wanted))
+        self.views = wanted
+        self._keep_main = "main" in config.views or "main" in extra_views
         self.session = RenderSession(net_path, config, seed)
         self.last_frames: dict = {}  # view -> cosim.render.frame.Frame of the last capture
 
@@ -31,6 +36,15 @@ class CameraSensor(Sensor):
         for view, frame in self.last_frames.items():
             data[view] = frame.rgb
             data[f"{view}_depth"] = frame.depth
+        if self.policy_from_main:
+            from .render.camera import crop_resize
+
+            cfg = self.config
+            size = (cfg.policy_width_px, cfg.policy_height_px)
+            data["policy"] = crop_resize(data["main"], *cfg.policy_crop_px, size_px=size)
+            data["policy_depth"] = crop_resize(data["main_depth"], *cfg.policy_crop_px, size_px=size)
+            if not self._keep_main:
+                del data["main"], data["main_depth"]
         return data
 
     def close(self) -> None:

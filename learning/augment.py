@@ -61,9 +61,6 @@ from cosim.render.camera import (
 )
 from cosim.world import VehicleState, WorldSnapshot
 
-_SKY_Z = np.float32(1e9)  # z-buffer value of a sky direction (beats nothing, loses to any surface)
-
-
 # ====================================================================== configuration
 @dataclass(frozen=True)
 class AugmentConfig:
@@ -120,7 +117,7 @@ class WarpConfig:
     occlusion_tolerance: float = 0.05  # relative: the source sees something this much nearer -> hole
     close_cracks: bool = True  # cells that saw through a gap of a nearer surface take that surface
     fill_holes: bool = True  # fill holes (background fill, then push-pull); False leaves them black
-    background_fill_px: int = 16  # widest row gap filled from its farther end (0: push-pull only)
+    background_fill_px: int = 16  # widest row gap filled from its far end (0 or supersample > 1: push-pull only)
     near_m: float = 0.1  # points nearer than this to a target camera are dropped
 
     def __post_init__(self):
@@ -366,9 +363,9 @@ def _push_pull(image: np.ndarray, valid: np.ndarray) -> np.ndarray:
     levels = [buf]
     while (levels[-1][..., c] <= 0).any() and max(levels[-1].shape[:2]) > 1:
         h, w = levels[-1].shape[:2]
+        h2, w2 = max(1, (h + 1) // 2), max(1, (w + 1) // 2)
         # INTER_AREA averages; the ratio of the averaged colour and weight is the valid-weighted mean
-        levels.append(cv2.resize(levels[-1], (max(1, (w + 1) // 2), max(1, (h + 1) // 2)),
-                                 interpolation=cv2.INTER_AREA).reshape(max(1, (h + 1) // 2), max(1, (w + 1) // 2), c + 1))
+        levels.append(cv2.resize(levels[-1], (w2, h2), interpolation=cv2.INTER_AREA).reshape(h2, w2, c + 1))
     top = levels[-1]
     est = top[..., :c] / np.maximum(top[..., c:], 1e-12)
     for level in range(len(levels) - 2, -1, -1):
@@ -651,18 +648,20 @@ def bench_warp(rgb: Optional[np.ndarray] = None, depth: Optional[np.ndarray] = N
     rng = np.random.default_rng(seed)
     cfg = AugmentConfig(views_fast=int(n_views), views_slow=int(n_views))
     warp(rgb, depth, intrinsics, mount, sample_offsets(rng, 10.0, cfg), config=config)  # warm-up
-    times, hole = [], []
+    times, cpus, hole = [], [], []
     for _ in range(max(1, int(repeats))):
         offsets = sample_offsets(rng, 10.0, cfg)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         result = warp(rgb, depth, intrinsics, mount, offsets, config=config)
         times.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
         hole.append(float(result.hole_fraction[:-1].mean()) if len(offsets) > 1 else 0.0)
     med = statistics.median(times)
     return {"what": "warp", "source": source, "size_px": [int(rgb.shape[1]), int(rgb.shape[0])],
             "views_per_call": int(n_views), "repeats": len(times), "ms_per_call_median": round(1000 * med, 2),
-            "views_per_s": round(n_views / med, 1), "hole_fraction_mean": round(float(np.mean(hole)), 4),
-            "cpu_count": os.cpu_count()}
+            "views_per_s": round(n_views / med, 1),
+            "cpu_ms_per_call_median": round(1000 * statistics.median(cpus), 2),  # all threads of the process
+            "hole_fraction_mean": round(float(np.mean(hole)), 4), "cpu_count": os.cpu_count()}
 
 
 def bench_rerender(session, snapshots: Sequence[WorldSnapshot], n_views: int = 32, camera: str = "policy",
@@ -671,15 +670,17 @@ def bench_rerender(session, snapshots: Sequence[WorldSnapshot], n_views: int = 3
     rng = np.random.default_rng(seed)
     cfg = AugmentConfig(views_fast=int(n_views), views_slow=int(n_views))
     rerender(session, snapshots[0], sample_offsets(rng, 10.0, cfg)[:2], camera)  # warm-up
-    times = []
+    times, cpus = [], []
     for snap in snapshots:
         offsets = sample_offsets(rng, 10.0, cfg)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         rerender(session, snap, offsets, camera)
         times.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
     med = statistics.median(times)
     return {"what": f"rerender:{camera}", "views_per_call": int(n_views), "repeats": len(times),
-            "ms_per_call_median": round(1000 * med, 2), "views_per_s": round(n_views / med, 1)}
+            "ms_per_call_median": round(1000 * med, 2), "views_per_s": round(n_views / med, 1),
+            "cpu_ms_per_call_median": round(1000 * statistics.median(cpus), 2)}
 
 
 def bench_augment(steps: int = 7, network: str = "town", **_) -> dict:

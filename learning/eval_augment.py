@@ -225,9 +225,50 @@ def save_figure(path, session, snapshot: WorldSnapshot, rgb: np.ndarray, depth: 
     os.close(fd)
     try:
         fig.savefig(tmp, dpi=dpi, format="png")
+        os.chmod(tmp, 0o644)  # mkstemp makes it private
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
     return path
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """python -m cosim.learning.eval_augment [--network town] [--moments 8] [--figure PNG] [--json OUT]"""
+    import argparse
+    import json
+
+    from cosim.render.bench import drive_along_lanes, resolve_net_path
+    from cosim.render.session import RenderSession
+    from cosim.scenario import CameraConfig
+
+    parser = argparse.ArgumentParser(description="warp vs re-render PSNR / SSIM on moments of a network")
+    parser.add_argument("--network", action="append", help="built-in name or sumo:<folder> (repeatable)")
+    parser.add_argument("--moments", type=int, default=8, help="moments per network (every 10th frame)")
+    parser.add_argument("--figure", default="", help="write the figure of the first network here")
+    parser.add_argument("--figure-moment", type=int, default=3)
+    parser.add_argument("--json", default="", help="write the results here")
+    args = parser.parse_args(argv)
+    results = {}
+    for i, network in enumerate(args.network or ["town", "sumo:A10KW"]):
+        net_path = resolve_net_path(network)
+        snapshots = drive_along_lanes(net_path, 10 * args.moments, step_m=2.0, gap_m=14.0)[5::10][:args.moments]
+        with RenderSession(net_path, CameraConfig(enabled=True), seed=0) as session:
+            samples = moments(session, snapshots)
+            results[network] = evaluate(samples, session=session)
+            if args.figure and i == 0:
+                save_figure(args.figure, session, *samples[min(args.figure_moment, len(samples) - 1)],
+                            title=f"{network}, moment {min(args.figure_moment, len(samples) - 1)}: "
+                                  "128x128 policy images, reference = main camera re-rendered")
+        print(f"## {network} ({results[network]['n_samples']} moments, both signs)\n")
+        print(format_table(results[network]), "\n")
+        print("identity (original vs reference):", json.dumps(results[network]["identity_original_vs_reference"]))
+        print("warp beats original everywhere:", results[network]["warp_beats_original"], "\n")
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -23,116 +23,134 @@ METHODS = ("warp", "rerender", "none")
 
 
 def _camera(manifest) -> "object":
+    return _camera_from(manifest.extra.get("camera") or {})
+
+
+def _camera_from(camera_dict: dict):
     from cosim.scenario import CameraConfig
 
-    cam = dict(manifest.extra.get("camera") or {})
+    cam = dict(camera_dict)
     if "views" in cam:
         cam["views"] = tuple(cam["views"])
     return CameraConfig(**cam)
 
 
 def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: int = 0,
-                    progress: bool = True) -> dict:
-    """Write AUG/shards/ep-XXXXX.npz (keys as learning.dataset's augmented format) and AUG/manifest.json."""
-    from cosim.render.camera import camera_rig, crop_resize
+                    progress: bool = True, workers: int = 1) -> dict:
+    """Write AUG/shards/ep-XXXXX-<settings>.npz (learning.dataset's augmented format) and AUG/manifest.json.
 
-    from .augment import AugmentConfig, relabel, rerender, sample_offsets, warp
-    from .collect import read_frames
-    from .dataset import Manifest, manifest_sha256, read_manifest, read_shard, write_manifest, write_shard
+    One shard per collected episode, `workers` processes in parallel; finished shards are kept."""
+    from .augment import AugmentConfig
+    from .dataset import Manifest, manifest_sha256, read_manifest, write_manifest
 
     if method not in METHODS:
         raise UserError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+    if workers < 1:
+        raise UserError(f"--workers must be >= 1, got {workers}")
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     source = read_manifest(data_dir)
     if source.kind != "cosim-collected":
         raise UserError(f"{data_dir}: not a collected dataset (manifest kind {source.kind!r}); run cosim collect")
     cfg = config or AugmentConfig()
-    camera = _camera(source)
-    rig = camera_rig(camera)
-    main = rig["main"]
-    crop = camera.policy_crop_px
-    size = (camera.policy_width_px, camera.policy_height_px)
     settings = {"method": method, "seed": seed, "augment": dataclasses.asdict(cfg),
                 "source_manifest_sha256": manifest_sha256(data_dir)}
     key = hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:12]
-    shard_dir = out_dir / "shards"
-    shard_dir.mkdir(parents=True, exist_ok=True)
-    manifest = Manifest(kind="cosim-augmented")
+    (out_dir / "shards").mkdir(parents=True, exist_ok=True)
     by_id = {int(e["id"]): e for e in source.episodes}
-    sessions: dict = {}
-    views_done, t0, last_print = 0, time.monotonic(), 0.0
-    total = source.n
-    done_frames = 0
-    try:
-        for shard_info in source.shards:
-            ep_id = int(shard_info["episodes"][0])
-            ep = by_id[ep_id]
-            target = shard_dir / f"ep-{ep_id:05d}-{key}.npz"
-            if not target.is_file():
-                shard = read_shard(data_dir / shard_info["path"])
-                images, poses, speeds, controls, identity, frames = [], [], [], [], [], []
-                session = None
-                if method == "rerender":
-                    session = sessions.get((ep["network"], ep["seed"]))
-                    if session is None:
-                        for s in sessions.values():
-                            s.close()
-                        sessions.clear()
-                        from cosim.networks import resolve_network
-                        from cosim.render.session import RenderSession
+    jobs = []
+    for shard_info in source.shards:
+        ep_id = int(shard_info["episodes"][0])
+        target = out_dir / "shards" / f"ep-{ep_id:05d}-{key}.npz"
+        jobs.append((str(data_dir / shard_info["path"]), str(target), by_id[ep_id], ep_id, method, cfg, seed,
+                     source.extra.get("camera") or {}))
+    todo = [j for j in jobs if not Path(j[1]).is_file()]
+    t0 = time.monotonic()
+    views_done = 0
+    if todo:
+        if workers == 1 or len(todo) == 1:
+            results = (_augment_shard(*job) for job in todo)
+        else:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
 
-                        session = RenderSession(resolve_network(ep["network"]).path, camera, int(ep["seed"]))
-                        sessions[(ep["network"], ep["seed"])] = session
-                for i in range(len(shard["frame"])):
-                    rng = np.random.default_rng([seed, ep_id, int(shard["frame"][i])])
-                    pose, speed = shard["pose"][i].astype(float), shard["speeds"][i]
-                    offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
-                    f = read_frames(shard, i)
-                    if method == "warp":
-                        views = warp(f["main"], f["depth"], main.intrinsics, main.mount, offsets, out_size=size,
-                                     crop=crop).images
-                    elif method == "rerender":
-                        views = rerender(session, f["world"], offsets)
-                    else:
-                        views = crop_resize(f["main"], *crop, size_px=size)[None]
-                    images.append(views)
-                    poses.append(relabel(np.repeat(pose[None], len(offsets), 0), offsets))
-                    speeds.append(np.repeat(speed[None], len(offsets), 0))
-                    controls.append(np.repeat(shard["control"][i][None], len(offsets), 0))
-                    identity.append(np.all(offsets == 0.0, axis=1))
-                    frames.append(np.full(len(offsets), int(shard["frame"][i]), np.int32))
-                    views_done += len(offsets)
-                    done_frames += 1
-                    now = time.monotonic()
-                    if progress and now - last_print > 5.0:
-                        last_print = now
-                        rate = views_done / max(now - t0, 1e-9)
-                        print(f"cosim augment: {done_frames}/{total} frames, {views_done} views, "
-                              f"{rate:.0f} views/s", file=sys.stderr, flush=True)
-                n = sum(len(p) for p in poses)
-                write_shard(target, image=np.concatenate(images).astype(np.uint8),
-                            pose=np.concatenate(poses).astype(np.float32),
-                            speeds=np.concatenate(speeds).astype(np.float32),
-                            control=np.concatenate(controls).astype(np.float32),
-                            episode=np.full(n, ep_id, np.int32), frame=np.concatenate(frames),
-                            identity=np.concatenate(identity))
-            else:
-                done_frames += int(shard_info["n"])
-            import zipfile
+            pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
+            results = pool.map(_augment_shard_star, todo)
+        for done, n in enumerate(results, 1):
+            views_done += n
+            if progress:
+                elapsed = time.monotonic() - t0
+                left = elapsed / done * (len(todo) - done)
+                print(f"cosim augment: {done}/{len(todo)} episodes, {views_done} views, "
+                      f"{views_done / max(elapsed, 1e-9):.0f} views/s, about {left / 60:.1f} min left",
+                      file=sys.stderr, flush=True)
+    manifest = Manifest(kind="cosim-augmented")
+    import zipfile
 
-            with zipfile.ZipFile(target) as zf:
-                n = int(np.load(zf.open("frame.npy")).shape[0])
-            manifest.add_shard(str(target.relative_to(out_dir)), n, [ep_id])
-            manifest.add_episode(ep_id, ep["scenario"], ep["network"], int(ep["seed"]), int(ep["frames"]))
-    finally:
-        for s in sessions.values():
-            s.close()
+    for _src, target, ep, ep_id, *_ in jobs:
+        with zipfile.ZipFile(target) as zf:
+            n = int(np.load(zf.open("frame.npy")).shape[0])
+        manifest.add_shard(str(Path(target).relative_to(out_dir)), n, [ep_id])
+        manifest.add_episode(ep_id, ep["scenario"], ep["network"], int(ep["seed"]), int(ep["frames"]))
     manifest.extra.update(settings, depth_source=source.extra.get("depth_source", "ground_truth"),
                           label_source=source.extra.get("label_source", ""), source=str(data_dir.resolve()))
     write_manifest(out_dir, manifest)
     wall = time.monotonic() - t0
     return {"out": str(out_dir), "method": method, "views": manifest.n, "episodes": len(manifest.episodes),
             "views_per_s_this_run": round(views_done / wall, 1) if views_done and wall > 0 else None}
+
+
+def _augment_shard_star(job):
+    return _augment_shard(*job)
+
+
+def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: str, cfg, seed: int,
+                   camera_dict: dict) -> int:
+    """Augment one collected episode into one shard (written atomically); returns its view count."""
+    from cosim.render.camera import camera_rig, crop_resize
+
+    from .augment import relabel, rerender, sample_offsets, warp
+    from .collect import read_frames
+    from .dataset import read_shard, write_shard
+
+    camera = _camera_from(camera_dict)
+    main = camera_rig(camera)["main"]
+    crop, size = camera.policy_crop_px, (camera.policy_width_px, camera.policy_height_px)
+    shard = read_shard(source_path)
+    session = None
+    if method == "rerender":
+        from cosim.networks import resolve_network
+        from cosim.render.session import RenderSession
+
+        session = RenderSession(resolve_network(ep["network"]).path, camera, int(ep["seed"]))
+    images, poses, speeds, controls, identity, frames = [], [], [], [], [], []
+    try:
+        for i in range(len(shard["frame"])):
+            rng = np.random.default_rng([seed, ep_id, int(shard["frame"][i])])
+            pose, speed = shard["pose"][i].astype(float), shard["speeds"][i]
+            offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
+            f = read_frames(shard, i)
+            if method == "warp":
+                views = warp(f["main"], f["depth"], main.intrinsics, main.mount, offsets, out_size=size,
+                             crop=crop).images
+            elif method == "rerender":
+                views = rerender(session, f["world"], offsets, camera="main")  # the look of warp and none
+            else:
+                views = crop_resize(f["main"], *crop, size_px=size)[None]
+            images.append(views)
+            poses.append(relabel(np.repeat(pose[None], len(offsets), 0), offsets))
+            speeds.append(np.repeat(speed[None], len(offsets), 0))
+            controls.append(np.repeat(shard["control"][i][None], len(offsets), 0))
+            identity.append(np.all(offsets == 0.0, axis=1))
+            frames.append(np.full(len(offsets), int(shard["frame"][i]), np.int32))
+    finally:
+        if session is not None:
+            session.close()
+    n = sum(len(p) for p in poses)
+    write_shard(Path(target), image=np.concatenate(images).astype(np.uint8),
+                pose=np.concatenate(poses).astype(np.float32), speeds=np.concatenate(speeds).astype(np.float32),
+                control=np.concatenate(controls).astype(np.float32), episode=np.full(n, ep_id, np.int32),
+                frame=np.concatenate(frames), identity=np.concatenate(identity))
+    return n
 
 
 def eval_augment(data_dir, frames: int = 6, seed: int = 0, figure: Optional[str] = None) -> dict:

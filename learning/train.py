@@ -349,7 +349,9 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
     kind = task.kind
     model = task.make()
     model.set_normalization(*norm)
-    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    # fused: one kernel per tensor; unlike the foreach/for-loop versions it gave bit-identical results
+    # across processes with 2 CPU threads (docs/learning.md, determinism).
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr, fused=True)
     dataset = ds_mod.PursuitDataset(arrays)
     train_ds, val_ds = dataset.subset(train_idx), dataset.subset(val_idx)
     n_train, bs = len(train_ds), config.batch_size

@@ -9,7 +9,7 @@ import pytest
 
 from cosim.errors import FieldError
 from cosim.render.camera import Intrinsics, Mount, camera_pose_world, crop_resize, policy_intrinsics, world_to_camera_cv
-from cosim.world import VehicleState, WorldSnapshot
+from cosim.world import VehicleState
 from cosim.learning.augment import (
     AugmentConfig,
     WarpConfig,

@@ -147,7 +147,8 @@ def test_unknown_component_types_name_the_field(scenario_dict):
 
 def test_policy_checkpoint_paths_resolve_against_the_yaml(tmp_path):
     (tmp_path / "s.yaml").write_text("name: x\nnetwork: roundabout\ncontroller: {type: policy, policy: "
-                                     "{pose: ck/pose, control: ck/control}}\nexpert: {type: mpc}\n")
+                                     "{pose: ck/pose, control: ck/control}}\nexpert: {type: mpc}\n"
+                                     "sensors: {camera: {enabled: true, views: [policy]}}\n")
     s = cosim.load_scenario(tmp_path / "s.yaml")
     assert s.controller.policy.pose == str(tmp_path / "ck" / "pose")
     assert s.controller.policy.control == str(tmp_path / "ck" / "control")
@@ -174,3 +175,27 @@ def test_only_cosim_is_installed_at_the_top_level(tmp_path):
             "    sys.exit(name + ' is importable outside the repository')\n")
     proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_a_camera_policy_needs_the_policy_camera(scenario_dict):
+    with pytest.raises(ScenarioError, match=r"sensors\.camera\.views: controller\.type 'policy' reads the 'policy' camera"):
+        scenario_from_dict(scenario_dict(controller={"type": "policy", "policy": {"pose": "p", "control": "c"}}))
+    with pytest.raises(ScenarioError, match=r"perception\.type 'pose_cnn' reads the 'policy' camera"):
+        scenario_from_dict(scenario_dict(perception={"type": "pose_cnn", "pose_cnn": {"checkpoint": "p"}}))
+    # ground-truth pose -> ControlMLP needs no camera
+    s = scenario_from_dict(scenario_dict(controller={"type": "policy", "policy": {"control": "c"}}))
+    assert s.controller.policy.pose == "" and not s.sensors.camera.enabled
+
+
+@pytest.mark.gl
+def test_policy_view_from_main_is_the_papers_crop_of_the_main_image(scenario_dict):
+    from cosim.render.camera import crop_resize
+
+    cam = {"enabled": True, "views": ["main", "policy"], "policy_from_main": True}
+    s = scenario_from_dict(scenario_dict(duration_s=1.0, sensors={"camera": cam}))
+    with Episode(s) as ep:
+        obs = ep.reset()
+        assert np.array_equal(obs.images["policy"], crop_resize(obs.images["main"]))
+    only = scenario_from_dict(scenario_dict(duration_s=1.0, sensors={"camera": {**cam, "views": ["policy"]}}))
+    with Episode(only) as ep:
+        assert set(ep.reset().images) == {"policy", "policy_depth"}

@@ -1,0 +1,20 @@
+# The shipped learned policy (PoseCNN + ControlMLP, trained from scratch with the paper's depth-warp
+# augmentation; results/policy_warp/README.md) drives 100 s through the town network.
+#   cosim run scenarios/policy_town.yaml --video
+name: policy_town
+network: town
+seed: 0
+duration_s: 100.0
+step_s: 0.1
+controller:
+  type: policy
+  policy:
+    pose: ../models/policy_warp/pose.pt        # empty: ground-truth pose -> ControlMLP
+    control: ../models/policy_warp/control.pt
+sensors:
+  camera:
+    enabled: true
+    views: [policy]          # the 128x128 crop the PoseCNN sees
+    policy_from_main: true   # the crop of the main image, area-resized: the look it was trained on
+output:
+  video: false
