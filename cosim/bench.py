@@ -118,8 +118,44 @@ def bench_augment(steps: int = 7, network: str = "town", **_) -> dict:
     return _bench(steps=steps, network=network)
 
 
-def bench_policy(steps: int = 200, network: str = "", **_) -> dict:
-    """CNN+MLP inference frames per second on one image (learning.policy)."""
+def bench_policy(steps: int = 300, network: str = "", **_) -> dict:
+    """CNN+MLP inference frames per second on one image (learning.policy), and the closed loop with the
+    shipped policy (scenarios/policy_town.yaml): steps/s and the share of step time outside rendering
+    and inference."""
+    import time
+
     from .learning.policy import bench_policy_inference
 
-    return bench_policy_inference(frames=steps)
+    out = bench_policy_inference(frames=max(steps, 50))
+    repo = Path(__file__).resolve().parents[1]
+    scenario_path = repo / "scenarios" / "policy_town.yaml"
+    from .scenario import load_scenario
+
+    sets = [f"duration_s={max(steps, 50) * 0.1}"] + ([f"network={network}"] if network else [])
+    scenario = load_scenario(scenario_path, sets)
+    if not Path(scenario.controller.policy.pose).is_file():
+        out["closed_loop"] = None  # the shipped model is not there
+        return out
+    from .episode import Episode
+    from .loop import build_controllers
+
+    with Episode(scenario) as ep:
+        driver, _ = build_controllers(scenario, ep)
+        driver.reset()
+        obs = ep.reset()
+        infer_s = 0.0
+        t0 = time.perf_counter()
+        while not ep.done:
+            t = time.perf_counter()
+            u = driver.act(obs)
+            infer_s += time.perf_counter() - t
+            r = ep.step(u, diagnostics=driver.info())
+            obs = r.observation
+        wall = time.perf_counter() - t0
+        render_s = ep.stage_s["render"]
+        n = ep.steps_logged
+    out["closed_loop"] = {"network": scenario.network, "steps": n, "steps_per_s": round(n / wall, 1),
+                          "render_share": round(render_s / wall, 3), "inference_share": round(infer_s / wall, 3),
+                          "other_share": round(max(0.0, wall - render_s - infer_s) / wall, 3),
+                          "policy_view": "main crop" if scenario.sensors.camera.policy_from_main else "direct"}
+    return out

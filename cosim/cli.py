@@ -69,6 +69,7 @@ def _parser() -> argparse.ArgumentParser:
     ea.add_argument("data", type=Path)
     ea.add_argument("--frames", type=int, default=6, help="moments to score (default 6)")
     ea.add_argument("--figure", type=Path, default=None, help="also write the comparison figure (PNG)")
+    ea.add_argument("--episode", type=int, default=0, help="which collected episode (its index, default 0)")
     ea.add_argument("--json", action="store_true", help="print JSON (the default)")
 
     t = sub.add_parser("train", help="train the PoseCNN or the ControlMLP on an augmented dataset")
@@ -81,6 +82,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--lr-milestones", type=int, nargs="*", default=[20, 75], help="epochs where lr drops")
     t.add_argument("--max-minutes", type=float, default=None, help="stop cleanly after this long")
     t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: torch's default)")
     t.add_argument("--no-progress", action="store_true")
 
     bt = sub.add_parser("batch", help="run a suite of episodes")
@@ -200,7 +202,8 @@ def _cmd_learning(args) -> int:
     if args.command == "eval-augment":
         from .learning.pipeline import eval_augment
 
-        print(json.dumps(eval_augment(args.data, frames=args.frames, figure=args.figure), default=str))
+        print(json.dumps(eval_augment(args.data, frames=args.frames, figure=args.figure, episode=args.episode),
+                         default=str))
         return 0
     from .learning.dataset import read_manifest
     from .learning.train import TrainConfig, train
@@ -213,7 +216,7 @@ def _cmd_learning(args) -> int:
     factors = tuple(10.0 ** -(i + 1) if i < 1 else 10.0 ** -3 for i in range(len(milestones)))
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone,
                       lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
-                      seed=args.seed)
+                      seed=args.seed, num_threads=args.threads)
     result = train(args.kind, args.data, args.out, cfg, progress=not args.no_progress)
     print(json.dumps(result.__dict__ if hasattr(result, "__dict__") else result, default=str))
     return 0

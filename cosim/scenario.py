@@ -17,7 +17,6 @@ from typing import Any, Literal, Union
 
 import yaml
 
-from .controllers.config import MPCConfig
 from .ego import BicycleParams, PaperModelParams
 from .errors import FieldError, ScenarioError
 from .networks import looks_like_path

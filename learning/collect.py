@@ -20,9 +20,7 @@ PNG streams are stored as one uint8 buffer plus offsets (`<name>` and `<name>_of
 from __future__ import annotations
 
 import json
-import math
 import sys
-import time
 from dataclasses import replace
 from pathlib import Path
 from typing import Optional

@@ -153,8 +153,9 @@ def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: 
     return n
 
 
-def eval_augment(data_dir, frames: int = 6, seed: int = 0, figure: Optional[str] = None) -> dict:
-    """PSNR/SSIM of warp vs rerender on collected moments (learning.eval_augment does the scoring)."""
+def eval_augment(data_dir, frames: int = 6, seed: int = 0, figure: Optional[str] = None, episode: int = 0) -> dict:
+    """PSNR/SSIM of warp vs rerender on `frames` moments of one collected episode (its network and
+    seed give the scene to re-render); learning.eval_augment does the scoring."""
     from cosim.networks import resolve_network
     from cosim.render.session import RenderSession
 
@@ -164,25 +165,23 @@ def eval_augment(data_dir, frames: int = 6, seed: int = 0, figure: Optional[str]
 
     data_dir = Path(data_dir)
     source = read_manifest(data_dir)
+    if not 0 <= episode < len(source.shards):
+        raise UserError(f"--episode: {episode} is not in [0, {len(source.shards)})")
     camera = _camera(source)
     by_id = {int(e["id"]): e for e in source.episodes}
-    rng = np.random.default_rng(seed)
-    picked = []
-    for shard_info in source.shards:
-        shard = read_shard(data_dir / shard_info["path"])
-        n = len(shard["frame"])
-        for i in sorted(rng.choice(n, size=min(n, max(1, frames // max(1, len(source.shards)))), replace=False)):
-            picked.append((by_id[int(shard_info["episodes"][0])], read_frames(shard, int(i))))
-    if not picked:
-        raise UserError(f"{data_dir}: the dataset has no frames")
-    ep = picked[0][0]
+    shard_info = source.shards[episode]
+    ep = by_id[int(shard_info["episodes"][0])]
+    shard = read_shard(data_dir / shard_info["path"])
+    n = len(shard["frame"])
+    if n == 0:
+        raise UserError(f"{data_dir}: episode {episode} has no frames")
+    picks = np.unique(np.linspace(0, n - 1, min(n, frames)).round().astype(int))
+    decoded = [read_frames(shard, int(i)) for i in picks]
     with RenderSession(resolve_network(ep["network"]).path, camera, int(ep["seed"])) as session:
-        samples = [(f["world"], f["main"], f["depth"]) for e, f in picked
-                   if e["network"] == ep["network"] and e["seed"] == ep["seed"]]
+        samples = [(f["world"], f["main"], f["depth"]) for f in decoded]
         result = ev.evaluate(samples, session=session)
         if figure:
-            world, rgb, depth = samples[0]
+            world, rgb, depth = samples[len(samples) // 2]
             ev.save_figure(figure, session, world, rgb, depth)
-    result["frames"] = len(samples)
-    result["network"] = ep["network"]
+    result.update(frames=len(samples), network=ep["network"], seed=ep["seed"], episode=episode)
     return result

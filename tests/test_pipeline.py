@@ -73,3 +73,17 @@ def test_augment_train_and_drive(collected):
                 "--set", "controller.policy.control=runs/pose", "--out", "bad", cwd=collected)
     assert bad.returncode == 2 and "expected a control checkpoint" in bad.stderr
     assert len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_eval_augment_scores_warp_against_rerender(collected):
+    proc = cosim("eval-augment", "data", "--frames", "2", "--figure", "fig.png", cwd=collected)
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    assert result["frames"] == 2 and result["network"] == "roundabout"
+    assert result["warp_beats_original"] is True
+    lateral = [r for r in result["rows"] if r["offset"] == "lateral_m"]
+    assert [r["value"] for r in lateral] == [0.5, 1.0, 2.0, 3.0]
+    assert all(r["warp"]["main"]["psnr"] > r["original"]["main"]["psnr"] for r in lateral)
+    assert (collected / "fig.png").stat().st_size > 10_000
+    bad = cosim("eval-augment", "data", "--episode", "7", cwd=collected)
+    assert bad.returncode == 2 and "--episode: 7 is not in [0, 2)" in bad.stderr
