@@ -173,7 +173,8 @@ def read_frames(shard: dict, i: int) -> dict:
 
 def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = None):
     """The scenario as collection runs it: cameras on, dataset recording, an MPC expert if needed."""
-    cam = replace(scenario.sensors.camera, enabled=True, views=COLLECT_VIEWS)
+    views = COLLECT_VIEWS + (("policy",) if driver else ())  # a learned driver sees the main crop, as trained
+    cam = replace(scenario.sensors.camera, enabled=True, views=views, policy_from_main=bool(driver))
     s = replace(scenario, sensors=scenario.sensors.with_section("camera", cam),
                 output=replace(scenario.output, dataset=True, dataset_every_frames=every_frames, video=False,
                                plot=False))

@@ -57,11 +57,14 @@ def test_augment_train_and_drive(collected):
     assert aug.kind == "cosim-augmented" and aug.n == 30 * 5  # the target is slower than 6 m/s early on
     arrays = load_arrays(collected / "aug")
     assert arrays["image"].shape[1:] == (128, 128, 3) and arrays["identity"].sum() == 30
-    for kind, extra in (("pose", ["--backbone", "compact"]), ("control", [])):
-        proc = cosim("train", kind, "--data", "aug", "--out", f"runs/{kind}", "--epochs", "2", "--batch-size", "16",
+    for kind, extra in (("pose", ["--backbone", "compact", "--epochs", "3"]), ("control", ["--epochs", "6"])):
+        proc = cosim("train", kind, "--data", "aug", "--out", f"runs/{kind}", "--batch-size", "16",
                      *extra, "--no-progress", cwd=collected)
         assert proc.returncode == 0, proc.stderr
         assert (collected / "runs" / kind / "curves.png").is_file()
+        history = json.loads((collected / "runs" / kind / "metrics.json").read_text())["history"]
+        losses = [h["train_loss"] for h in history]
+        assert min(losses[1:]) < losses[0], (kind, losses)  # it learns from the real collected frames
     proc = cosim("run", REPO / "scenarios" / "roundabout.yaml", "--set", "controller.type=policy",
                  "--set", "controller.policy.pose=runs/pose", "--set", "controller.policy.control=runs/control",
                  "--set", "duration_s=2", "--set", "sensors.camera.enabled=true", "--set", "sensors.camera.views=[policy]",

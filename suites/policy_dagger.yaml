@@ -1,0 +1,14 @@
+# DAgger round for the shipped policy: the round-1 policy drives on sumo:A10KW (a training network;
+# seeds 10-15, never an evaluation seed) while the MPC labels what it sees.
+#   cosim collect suites/policy_dagger.yaml --out data/policy_dagger --workers 2 --every 2 --driver models/policy_warp_round1
+name: policy_dagger
+description: Round-2 data for the shipped policy, the learned policy driving and the MPC labelling.
+base: ../scenarios/roundabout.yaml
+set:
+  name: policy_dagger
+  duration_s: 100.0
+  network: "sumo:A10KW"
+matrix:
+  seed: [10, 11, 12, 13, 14, 15]
+timeout_s: 1800
+recycle_after: 5
