@@ -70,11 +70,12 @@ def write_npz_deterministic(path: Path, arrays: dict[str, np.ndarray]) -> None:
 
 def write_json(path: Path, data) -> None:
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True, default=_json_default) + "\n")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=True, default=json_default) + "\n")
     os.replace(tmp, path)
 
 
-def _json_default(value):
+def json_default(value):
+    """JSON for numpy scalars and arrays and paths (json.dumps(..., default=json_default))."""
     if isinstance(value, np.generic):
         return value.item()
     if isinstance(value, np.ndarray):

@@ -36,6 +36,7 @@ from typing import Any, Iterable, Mapping, Optional, Sequence
 
 import numpy as np
 
+from cosim.record import json_default
 from cosim.errors import UserError
 
 FORMAT_VERSION = 1
@@ -97,19 +98,11 @@ def _fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
-def _json_default(value):
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, Path):
-        return str(value)
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
 def json_bytes(data) -> bytes:
     """The same layout as cosim.record.write_json (indent 2, sorted keys, trailing newline)."""
-    return (json.dumps(data, indent=2, sort_keys=True, default=_json_default) + "\n").encode()
+    return (json.dumps(data, indent=2, sort_keys=True, default=json_default) + "\n").encode()
 
 
 def write_json_atomic(path: Path, data) -> None:

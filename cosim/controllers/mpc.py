@@ -66,7 +66,24 @@ class _Reference:
     min_gap: float  # centre distance the clearance term keeps: half of both lengths + clearance_m
 
 
-class MPCController(Controller):
+class MPCDiagnostics(Controller):
+    """info() and episode_stats() of a controller that keeps `last_result` (an MPCResult) and `failures`."""
+
+    last_result: "MPCResult | None" = None
+    failures: int = 0
+
+    def info(self) -> dict:
+        """mpc_ok goes to the log; the *_ms timings to timings.json (nan when nothing was solved)."""
+        r = self.last_result
+        if r is None:
+            return {"mpc_ok": True, "mpc_step_ms": math.nan, "solver_ms": math.nan}
+        return {"mpc_ok": bool(r.ok), "mpc_step_ms": r.solve_time_s * 1e3, "solver_ms": r.solver_time_s * 1e3}
+
+    def episode_stats(self) -> dict:
+        return {"mpc_failures": int(self.failures)}
+
+
+class MPCController(MPCDiagnostics):
     """act(observation) -> Control with a linearised MPC; solve() returns the whole plan.
 
     `model` is a PaperModel or BicycleModel (throttle_bounds, length_m, linearize(x, u, dt)).
@@ -104,16 +121,6 @@ class MPCController(Controller):
         self._plan: np.ndarray | None = None  # (H, 2) controls of the last accepted plan
         self._plan_age_s = 0.0  # simulation time consumed from that plan by fallbacks since it was made
         self._last_applied: np.ndarray | None = None  # (2,) the last command returned
-
-    def info(self) -> dict:
-        """mpc_ok goes to the log; the *_ms timings to timings.json (nan when nothing was solved)."""
-        r = self.last_result
-        if r is None:
-            return {"mpc_ok": True, "mpc_step_ms": math.nan, "solver_ms": math.nan}
-        return {"mpc_ok": bool(r.ok), "mpc_step_ms": r.solve_time_s * 1e3, "solver_ms": r.solver_time_s * 1e3}
-
-    def episode_stats(self) -> dict:
-        return {"mpc_failures": int(self.failures)}
 
     def follow_distance_m(self, target_speed_mps: float) -> float:
         """d_safe = L (1 + w1 v_ref): the centre gap the MPC aims for."""

@@ -16,13 +16,12 @@ import numpy as np
 
 from ..ego import Control, EgoState, PaperModel, PaperModelParams, paper_kinematics
 from ..errors import ScenarioError
-from ..interfaces import Controller
 from ..world import Observation, VehicleState
 from .config import MPCConfig
-from .mpc import MPCResult
+from .mpc import MPCDiagnostics, MPCResult
 
 
-class SLSQPController(Controller):
+class SLSQPController(MPCDiagnostics):
     """Released formulation: decision vector H x (throttle, steer), bounds [0,1] x [-1,1], tol 1e-5."""
 
     def __init__(self, params: PaperModelParams, config: MPCConfig = MPCConfig(), step_s: float = 0.1):
@@ -46,15 +45,6 @@ class SLSQPController(Controller):
             self.last_result = None
             return Control(0.0, 0.0)
         return self.solve(obs.ego, obs.target_estimate).control
-
-    def info(self) -> dict:
-        r = self.last_result
-        if r is None:
-            return {"mpc_ok": True, "mpc_step_ms": math.nan, "solver_ms": math.nan}
-        return {"mpc_ok": bool(r.ok), "mpc_step_ms": r.solve_time_s * 1e3, "solver_ms": r.solver_time_s * 1e3}
-
-    def episode_stats(self) -> dict:
-        return {"mpc_failures": int(self.failures)}
 
     def follow_distance_m(self, target_speed_mps: float) -> float:
         return self.p.length_m * (1.0 + self.config.safe_distance_gain_per_mps * target_speed_mps)
