@@ -37,8 +37,8 @@ def _parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="benchmarks printing one JSON line")
     b.add_argument("what", choices=["mpc", "render", "batch", "env", "augment", "policy"])
     b.add_argument("--json", action="store_true", help="print JSON (the default; kept for scripts)")
-    b.add_argument("--steps", type=int, default=300)
-    b.add_argument("--network", default="roundabout")
+    b.add_argument("--steps", type=int, default=None, help="steps or frames to time (default: each bench's own)")
+    b.add_argument("--network", default=None, help="network to time on (default: each bench's own)")
 
     c = sub.add_parser("collect", help="MPC-labelled driving data from a suite (cameras, depth, world, labels)")
     c.add_argument("suite", type=Path)
@@ -227,7 +227,8 @@ def _cmd_bench(args) -> int:
 
     fn = {"mpc": bench.bench_mpc, "render": bench.bench_render, "batch": bench.bench_batch,
           "env": bench.bench_env, "augment": bench.bench_augment, "policy": bench.bench_policy}[args.what]
-    result = fn(steps=args.steps, network=args.network)
+    kwargs = {k: v for k, v in (("steps", args.steps), ("network", args.network)) if v is not None}
+    result = fn(**kwargs)
     print(json.dumps(result, sort_keys=True))
     return 0
 
