@@ -110,16 +110,11 @@ def _timings(series: dict[str, list[float]], wall_s: float, steps: int, keep_all
         values = values[np.isfinite(values)]
         return float(np.median(values)) if len(values) else None
 
-    out = {"wall_time_s": wall_s, "steps_per_s": steps / wall_s if wall_s > 0 else None,
-           "mpc_step_ms_median": median("mpc_step_ms"), "solver_ms_median": median("solver_ms"),
-           "render_ms_median": median("render_ms")}
-    for key in series:
-        if key not in ("mpc_step_ms", "solver_ms", "render_ms"):
-            out[f"{key}_median"] = median(key)
-    if keep_all:
-        out.update({f"{key}_all": [v for v in series[key] if math.isfinite(v)] for key in series})
-        out["mpc_step_ms_all"] = out.get("mpc_step_ms_all", [])
-        out["solver_ms_all"] = out.get("solver_ms_all", [])
+    out = {"wall_time_s": wall_s, "steps_per_s": steps / wall_s if wall_s > 0 else None}
+    for key in ("mpc_step_ms", "solver_ms", "render_ms", *series):  # the first three always present
+        out[f"{key}_median"] = median(key)
+        if keep_all:
+            out[f"{key}_all"] = [v for v in series.get(key, []) if math.isfinite(v)]
     return out
 
 
