@@ -57,8 +57,9 @@ def _parser() -> argparse.ArgumentParser:
     a = sub.add_parser("augment", help="novel off-trajectory views of a collected dataset (128x128 + labels)")
     a.add_argument("data", type=Path)
     a.add_argument("--out", type=Path, required=True)
-    a.add_argument("--method", choices=["warp", "rerender", "none"], default="warp",
-                   help="warp: the paper's depth warp; rerender: exact offset views; none: on-trajectory only")
+    a.add_argument("--method", choices=["warp", "rerender", "none", "three_camera"], default="warp",
+                   help="warp: the paper's depth warp; rerender: exact offset views; none: on-trajectory only; "
+                        "three_camera: the rig's two side cameras beside the centre one (Bojarski et al.)")
     a.add_argument("--views-fast", type=int, default=32, help="views per frame when the target is > 6 m/s (32)")
     a.add_argument("--views-slow", type=int, default=22, help="views per frame otherwise (22)")
     a.add_argument("--lateral-step", type=float, default=0.2, help="m between views of the lateral sweep (0.2)")
@@ -83,7 +84,19 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--max-minutes", type=float, default=None, help="stop cleanly after this long")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: torch's default)")
+    t.add_argument("--device", choices=["auto", "cpu", "cuda"], default="auto",
+                   help="auto: a GPU when torch sees one, else the CPU (deterministic there) (default auto)")
     t.add_argument("--no-progress", action="store_true")
+
+    rp = sub.add_parser("reproduce", help="the paper's comparison end to end: collect, augment, train, evaluate, "
+                                          "report (resumable: rerun the same command)")
+    rp.add_argument("--preset", choices=["small", "paper", "tiny"], default="small",
+                    help="small: <= 60 min on a 2-core CPU; paper: the paper's sizes; tiny: a smoke test "
+                         "(default small)")
+    rp.add_argument("--out", type=Path, required=True, help="reproduction folder (report.md, tables.json)")
+    rp.add_argument("--methods", nargs="+", default=None, metavar="METHOD",
+                    help="only these rows (and what they build on); default: all")
+    rp.add_argument("--no-progress", action="store_true", help="no stage lines on stderr")
 
     bt = sub.add_parser("batch", help="run a suite of episodes")
     bt.add_argument("suite", type=Path)
@@ -136,6 +149,11 @@ def _dispatch(args) -> int:
         from .batch import run_batch_cli
 
         return run_batch_cli(args)
+    if args.command == "reproduce":
+        from .learning.reproduce import reproduce
+
+        print(json.dumps(reproduce(args.preset, args.out, progress=not args.no_progress, methods=args.methods)))
+        return 0
     if args.command in ("collect", "data", "augment", "eval-augment", "train"):
         return _cmd_learning(args)
     raise AssertionError(args.command)
@@ -216,7 +234,7 @@ def _cmd_learning(args) -> int:
     factors = tuple(10.0 ** -(i + 1) if i < 1 else 10.0 ** -3 for i in range(len(milestones)))
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone,
                       lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
-                      seed=args.seed, num_threads=args.threads)
+                      seed=args.seed, num_threads=args.threads, device=args.device)
     result = train(args.kind, args.data, args.out, cfg, progress=not args.no_progress)
     print(json.dumps(result.__dict__ if hasattr(result, "__dict__") else result, default=str))
     return 0

@@ -277,6 +277,37 @@ def manifest_sha256(folder) -> str:
 # ------------------------------------------------------------------------------------------ loading
 
 
+def merge_datasets(sources: Sequence, out_dir) -> Manifest:
+    """One augmented dataset from several (DAgger's aggregation): shards rewritten with episode ids made
+    unique (source k's episodes follow source k-1's), so the split by episode still holds. Resumable:
+    a shard already written is kept (names are deterministic)."""
+    out_dir = Path(out_dir)
+    (out_dir / SHARDS_DIR).mkdir(parents=True, exist_ok=True)
+    merged = Manifest(kind="cosim-augmented")
+    next_id = 0
+    for k, src in enumerate(sources):
+        src = Path(src)
+        m = read_manifest(src)
+        if m.kind != "cosim-augmented":
+            raise DatasetError(f"{src}: merge needs augmented datasets, got {m.kind!r}")
+        new_id = {int(e["id"]): next_id + i for i, e in enumerate(m.episodes)}
+        next_id += len(m.episodes)
+        for e in m.episodes:
+            merged.add_episode(new_id[int(e["id"])], e["scenario"], e["network"], int(e["seed"]), int(e["frames"]),
+                               source=str(src))
+        for sh in m.shards:
+            rel = f"{SHARDS_DIR}/src{k:02d}-{Path(sh['path']).name}"
+            if not (out_dir / rel).is_file():
+                arrays = read_shard(src / sh["path"])
+                arrays["episode"] = np.array([new_id[int(e)] for e in arrays["episode"]], np.int32)
+                write_shard(out_dir / rel, **arrays)
+            merged.add_shard(rel, int(sh["n"]), [new_id[int(e)] for e in sh["episodes"]])
+        merged.extra.setdefault("sources", []).append({"path": str(src), "sha256": manifest_sha256(src),
+                                                       **{k2: m.extra.get(k2) for k2 in ("method", "label_source")}})
+    merged.write(out_dir)
+    return merged
+
+
 def load_arrays(folder, keys: Optional[Sequence[str]] = None, identity_only: bool = False,
                 manifest: Optional[Manifest] = None) -> dict[str, np.ndarray]:
     """All shards of a dataset folder concatenated in manifest order, as numpy (images stay uint8).

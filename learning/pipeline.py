@@ -19,7 +19,7 @@ import numpy as np
 
 from cosim.errors import UserError
 
-METHODS = ("warp", "rerender", "none")
+METHODS = ("warp", "rerender", "none", "three_camera")
 
 
 def _camera(manifest) -> "object":
@@ -127,9 +127,16 @@ def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: 
         for i in range(len(shard["frame"])):
             rng = np.random.default_rng([seed, ep_id, int(shard["frame"][i])])
             pose, speed = shard["pose"][i].astype(float), shard["speeds"][i]
-            offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
+            if method == "three_camera":  # Bojarski et al.: the rig's side cameras, labels moved with them
+                lat = float(camera.rig_lateral_m)
+                offsets = np.array([[0.0, lat, 0.0], [0.0, -lat, 0.0], [0.0, 0.0, 0.0]])
+            else:
+                offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
             f = read_frames(shard, i)
-            if method == "warp":
+            if method == "three_camera":
+                views = np.stack([shard["rig_left"][i], shard["rig_right"][i],
+                                  crop_resize(f["main"], *crop, size_px=size)])
+            elif method == "warp":
                 views = warp(f["main"], f["depth"], main.intrinsics, main.mount, offsets, out_size=size,
                              crop=crop).images
             elif method == "rerender":

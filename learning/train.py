@@ -35,7 +35,7 @@ CHECKPOINT_VERSION = 1
 CHECKPOINT_NAME = "checkpoint.pt"
 BEST_NAME = "best.pt"
 # Fields that may differ when a run is resumed: they change how long or how fast, not what is learned.
-RESUMABLE_FIELDS = ("epochs", "max_minutes", "num_threads", "checkpoint_minutes")
+RESUMABLE_FIELDS = ("epochs", "max_minutes", "num_threads", "checkpoint_minutes", "device")
 _EVAL_BATCH = 512
 _PROGRESS_LINE_S = 5.0
 # Called after every training batch (and its checkpoint, if one was due) with (epoch, batches done in
@@ -69,6 +69,8 @@ class TrainConfig:
     use_augmented: Optional[bool] = None
     num_threads: int = 0  # torch CPU threads while training; 0 leaves torch's setting
     checkpoint_minutes: float = 5.0  # also checkpoint inside an epoch this often (0: every batch)
+    # "auto": a GPU when torch sees one, else the CPU (where training is deterministic for a seed).
+    device: str = "auto"
 
     def __post_init__(self):
         for name in ("lr_milestones_epochs", "lr_factors"):
@@ -81,6 +83,8 @@ class TrainConfig:
         _check_int(self, "batch_size", 2)
         _check_int(self, "seed", 0)
         _check_int(self, "num_threads", 0)
+        if self.device not in ("auto", "cpu", "cuda"):
+            raise FieldError("device", f"must be auto, cpu or cuda, got {self.device!r}")
         if not (isinstance(self.lr, (int, float)) and math.isfinite(self.lr) and self.lr > 0):
             raise FieldError("lr", f"must be a positive number, got {self.lr!r}")
         ms = self.lr_milestones_epochs
@@ -349,6 +353,8 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
     kind = task.kind
     model = task.make()
     model.set_normalization(*norm)
+    device = _device(config.device)
+    model.to(device)
     # fused: one kernel per tensor; unlike the foreach/for-loop versions it gave bit-identical results
     # across processes with 2 CPU threads (docs/learning.md, determinism).
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr, fused=True)
@@ -363,7 +369,7 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
     start_epoch, start_batch, partial = 0, 0, (0.0, 0)
     if resume is not None:
         model.load_state_dict(resume["model_state"])
-        optimizer.load_state_dict(resume["optimizer_state"])
+        optimizer.load_state_dict(resume["optimizer_state"])  # follows the parameters' device
         torch.set_rng_state(resume["rng"]["torch"])
         history = [dict(h) for h in resume["history"]]
         best_val = math.inf if resume["best_val_loss"] is None else float(resume["best_val_loss"])
@@ -418,6 +424,7 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
             t0 = time.monotonic()
             b = first
             for batch in loader:
+                batch = _on(batch, device)
                 target = model.target_norm(batch[task.target_key])
                 pred = model.forward_standardized(*task.inputs(batch))
                 loss = torch.mean((pred - target) ** 2)
@@ -515,9 +522,28 @@ def _result_from_payload(kind: str, out_dir: Path, payload: dict, config: TrainC
                        n_train=int(data["n_train"]), n_val=int(data["n_val"]))
 
 
-def _batches(ds, size: int):
+def _batches(ds, size: int, device=None):
     for start in range(0, len(ds), size):
-        yield ds.__getitems__(list(range(start, min(start + size, len(ds)))))
+        batch = ds.__getitems__(list(range(start, min(start + size, len(ds)))))
+        yield batch if device is None else _on(batch, device)
+
+
+def _device(name: str):
+    import torch
+
+    if name == "cuda" and not torch.cuda.is_available():
+        raise UserError("train: device cuda asked for, but torch sees no GPU (use auto or cpu)")
+    return torch.device("cuda" if name in ("auto", "cuda") and torch.cuda.is_available() else "cpu")
+
+
+def _param_device(model):
+    return next(model.parameters()).device
+
+
+def _on(batch: dict, device) -> dict:
+    if device.type == "cpu":
+        return batch
+    return {k: (v.to(device, non_blocking=True) if hasattr(v, "to") else v) for k, v in batch.items()}
 
 
 def _val_loss(model, task: _Task, ds) -> float:
@@ -526,7 +552,7 @@ def _val_loss(model, task: _Task, ds) -> float:
     model.eval()
     total, n = 0.0, 0
     with torch.inference_mode():
-        for batch in _batches(ds, _EVAL_BATCH):
+        for batch in _batches(ds, _EVAL_BATCH, _param_device(model)):
             target = model.target_norm(batch[task.target_key])
             pred = model.forward_standardized(*task.inputs(batch))
             total += float(torch.sum((pred - target) ** 2)) / target.shape[1]
@@ -543,7 +569,7 @@ def _metrics(model, task: _Task, ds, split: str) -> dict:
     preds, targets, identity = [], [], []
     with torch.inference_mode():
         for batch in _batches(ds, _EVAL_BATCH):
-            preds.append(model(*task.inputs(batch)).numpy())
+            preds.append(model(*task.inputs(batch)).numpy())  # the best model, loaded on the CPU
             targets.append(batch[task.target_key].numpy())
             identity.append(batch["identity"].numpy())
     pred, target, ident = np.concatenate(preds), np.concatenate(targets), np.concatenate(identity)
