@@ -9,14 +9,16 @@ from pathlib import Path
 import numpy as np
 
 
-def _bench_scenario(network: str, steps: int, seed: int = 0):
-    from .scenario import scenario_from_dict
+def _bench_scenario(network: str, steps: int, seed: int = 0, overrides=None):
+    from .scenario import apply_overrides, scenario_from_dict
 
-    return scenario_from_dict({"name": f"bench-{network.replace(':', '_')}", "network": network, "seed": seed,
-                               "duration_s": steps * 0.1, "step_s": 0.1})
+    data = {"name": f"bench-{str(network).replace(':', '_')}", "network": network, "seed": seed,
+            "duration_s": steps * 0.1, "step_s": 0.1}
+    return scenario_from_dict(apply_overrides(data, dict(overrides or {})), source="--set")
 
 
-def bench_mpc(steps: int = 300, network: str = "roundabout", slsqp_steps: int = 200, **_) -> dict:
+def bench_mpc(steps: int = 300, network: str = "roundabout", slsqp_steps: int = 200, overrides=None,
+              progress: bool = False, **_) -> dict:
     """Median ms per MPC step (whole solve() incl. cvxpy) and median Clarabel time over a real episode,
     beside the released SLSQP formulation solved on the same states."""
     from .loop import run_episode
@@ -27,8 +29,8 @@ def bench_mpc(steps: int = 300, network: str = "roundabout", slsqp_steps: int = 
 
     if steps < 200:
         steps = 200
-    scenario = _bench_scenario(network, steps)
-    resolve_network(network)
+    scenario = _bench_scenario(network, steps, overrides=overrides)
+    resolve_network(scenario.network)
     # The released SLSQP formulation, timed on the very same states (its controls are not applied).
     reference = SLSQPController(scenario.ego.paper, scenario.controller.mpc, scenario.step_s)
     slsqp_ms = []
@@ -39,7 +41,7 @@ def bench_mpc(steps: int = 300, network: str = "roundabout", slsqp_steps: int = 
             slsqp_ms.append(reference.solve(ego, world.target).solve_time_s * 1e3)
 
     with tempfile.TemporaryDirectory() as tmp:
-        result = run_episode(scenario, Path(tmp), progress=False, collect_solve_times=True,
+        result = run_episode(scenario, Path(tmp), progress=progress, collect_solve_times=True,
                              frame_hook=time_reference if slsqp_steps else None)
     solve = np.asarray(result.timings["mpc_step_ms_all"])
     solver = np.asarray(result.timings["solver_ms_all"])
@@ -67,7 +69,8 @@ def bench_batch(steps: int = 0, network: str = "", **_) -> dict:
     return _bench()
 
 
-def bench_env(steps: int = 1000, network: str = "roundabout", repeats: int = 3, **_) -> dict:
+def bench_env(steps: int = 1000, network: str = "roundabout", repeats: int = 3, overrides=None,
+              progress: bool = False, **_) -> dict:
     """Gymnasium env steps per second for `state` and `image` observations, replaying a fixed action
     sequence (the MPC's controls of the same seed, recorded first, untimed) so the episode runs its
     full length; resets are counted in. Also the share of step time by stage."""
@@ -78,9 +81,9 @@ def bench_env(steps: int = 1000, network: str = "roundabout", repeats: int = 3, 
     from . import env as _env  # noqa: F401  (registers cosim/Pursuit-v0)
     from .loop import run_episode
 
-    scenario = _bench_scenario(network, steps)
+    scenario = _bench_scenario(network, steps, overrides=overrides)
     with tempfile.TemporaryDirectory() as tmp:
-        log = run_episode(scenario, Path(tmp)).log
+        log = run_episode(scenario, Path(tmp), progress=progress).log
     actions = np.stack([log["throttle"], log["steer"]], axis=1).astype(np.float32)
     out = {"bench": "env", "network": network, "steps_per_episode": int(len(actions)), "repeats": repeats,
            "machine": platform.machine(), "python": platform.python_version()}
@@ -159,3 +162,17 @@ def bench_policy(steps: int = 300, network: str = "", **_) -> dict:
                           "other_share": round(max(0.0, wall - render_s - infer_s) / wall, 3),
                           "policy_view": "main crop" if scenario.sensors.camera.policy_from_main else "direct"}
     return out
+
+
+def bench_lidar(steps: int = 60, network: str = "town", **_) -> dict:
+    """Median ms per 64 x 2048 LiDAR sweep (Embree) along real lanes, and the detector's ms (render.lidar)."""
+    from .render.lidar import bench_lidar as _bench
+
+    return _bench(network=network, n_sweeps=steps)
+
+
+def bench_stereo(steps: int = 20, network: str = "town", **_) -> dict:
+    """Median ms of OpenCV SGBM on one rendered 1200 x 352 stereo pair (render.stereo)."""
+    from .render.stereo import bench_stereo as _bench
+
+    return _bench(network=network, repeats=steps)

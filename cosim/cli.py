@@ -14,79 +14,144 @@ from .errors import CosimError, UserError
 log = logging.getLogger("cosim")
 
 
+class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Every option's help ends with its default, unless the text already names it (tests/test_cli.py
+    checks that every option of every subcommand has help that does)."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if (not action.option_strings or action.required or action.default is argparse.SUPPRESS
+                or action.default is None or "default" in text.lower()):
+            return text
+        default = action.default
+        if default is False and action.nargs == 0:
+            default = "off"
+        elif isinstance(default, (list, tuple)):
+            default = " ".join(str(v) for v in default) or "none"
+        return f"{text} (default: {str(default).replace('%', '%%')})"
+
+
+class _Parser(argparse.ArgumentParser):
+    """Subparsers inherit the class (argparse's add_subparsers), so all of them get the formatter."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="cosim", description="Vehicle-pursuit co-simulation (SUMO + own ego + MPC)")
-    sub = p.add_subparsers(dest="command", required=True)
+    p = _Parser(prog="cosim", description="Vehicle-pursuit co-simulation (SUMO + own ego + MPC). "
+                                          "`cosim` alone prints this help (exit 2); `cosim COMMAND -h` a command's.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     r = sub.add_parser("run", help="run one scenario and write its outputs")
-    r.add_argument("scenario", type=Path)
+    r.add_argument("scenario", type=Path, help="scenario YAML file (a suite goes to `cosim batch`)")
     r.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. --set seed=3 --set target.speed_factor=0.5")
     r.add_argument("--out", type=Path, default=None, help="output directory (default: output.dir or runs/<name>)")
     r.add_argument("--video", action="store_true", help="also write an MP4 (camera beside a top-down map)")
-    r.add_argument("--no-progress", action="store_true")
+    r.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (terminal) or progress lines (otherwise) on stderr")
 
-    sub.add_parser("networks", help="list the available networks")
+    nw = sub.add_parser("networks", help="list the available networks, or import one from OpenStreetMap",
+                        description="Without an action: every network scenarios can name, with its size and how "
+                                    "long random routes last; those a default pursuit cannot run on are listed "
+                                    "apart with the reason. docs/networks.md.")
+    nw_sub = nw.add_subparsers(dest="networks_action", metavar="ACTION",
+                               help="optional; import: see `cosim networks import -h` (none: list the networks)")
+    imp = nw_sub.add_parser("import", help="turn an OpenStreetMap export into a network scenarios name as user:NAME",
+                            description="Runs netconvert with options that suit pursuit and stores the network "
+                                        "in the user networks folder ($COSIM_NETWORKS_DIR, else "
+                                        "~/.local/share/cosim/networks); docs/networks.md says how to export an area.")
+    imp.add_argument("osm", type=Path, metavar="FILE.osm", help="an OpenStreetMap XML export (map.osm)")
+    imp.add_argument("--name", required=True, help="the network's name: scenarios then say network: user:NAME")
+    imp.add_argument("--force", action="store_true", help="replace an earlier import of the same name")
 
     rd = sub.add_parser("render", help="render the ego camera at one moment of a scenario")
-    rd.add_argument("scenario", type=Path)
-    rd.add_argument("--at", type=float, required=True, metavar="SECONDS")
-    rd.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
-    rd.add_argument("--out", type=Path, default=None)
+    rd.add_argument("scenario", type=Path, help="scenario YAML file")
+    rd.add_argument("--at", type=float, required=True, metavar="SECONDS", help="the moment to render, in seconds")
+    rd.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a scenario key, as for `cosim run` (default: none)")
+    rd.add_argument("--out", type=Path, default=None, help="output folder (default: renders/<scenario name>)")
 
     b = sub.add_parser("bench", help="benchmarks printing one JSON line")
-    b.add_argument("what", choices=["mpc", "render", "batch", "env", "augment", "policy"])
-    b.add_argument("--json", action="store_true", help="print JSON (the default; kept for scripts)")
+    b.add_argument("what", metavar="BENCH", help="which benchmark: %(choices)s", choices=["mpc", "render", "batch", "env", "augment", "policy", "lidar", "stereo"])
+    b.add_argument("--json", action="store_true",
+                   help="accepted for scripts; the output is always one JSON line (default: JSON)")
+    b.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="as for `cosim run`: network=... for every bench; other scenario keys for mpc and env "
+                        "(default: each bench's own scenario)")
+    b.add_argument("--no-progress", action="store_true", help="no progress on stderr while a bench runs an episode")
     b.add_argument("--steps", type=int, default=None, help="steps or frames to time (default: each bench's own)")
-    b.add_argument("--network", default=None, help="network to time on (default: each bench's own)")
+    b.add_argument("--network", default=None, help="network to time on, same as --set network=... "
+                                                   "(default: each bench's own)")
 
     c = sub.add_parser("collect", help="MPC-labelled driving data from a suite (cameras, depth, world, labels)")
-    c.add_argument("suite", type=Path)
+    c.add_argument("suite", type=Path, help="suite YAML file: the episodes to record")
     c.add_argument("--out", type=Path, required=True, help="dataset folder (resumable: rerun the same command)")
     c.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
     c.add_argument("--every", type=int, default=1, help="record every N-th control step (default 1)")
     c.add_argument("--driver", default=None, metavar="CHECKPOINT_DIR",
-                   help="a learned policy drives (pose/ and control/ inside); the MPC labels (DAgger-style)")
-    c.add_argument("--backend", choices=["local", "ray"], default="local", help="default local")
-    c.add_argument("--no-progress", action="store_true")
+                   help="a learned policy drives (pose/ and control/ inside); the MPC labels (DAgger-style) "
+                        "(default: the MPC drives)")
+    c.add_argument("--backend", choices=["local", "ray"], default="local",
+                   help="where episodes run: local processes or Ray")
+    c.add_argument("--label-source", choices=["ground_truth", "lidar"], default=None,
+                   help="the MPC expert's target pose and the stored label: simulator truth or the LiDAR "
+                        "detector (default: the suite's perception, i.e. ground_truth)")
+    c.add_argument("--depth-source", choices=["ground_truth", "sgbm"], default="ground_truth",
+                   help="depth stored as depth_png: the renderer's or SGBM stereo (then GT is kept beside)")
+    c.add_argument("--no-progress", action="store_true", help="no progress bar or lines on stderr")
 
     d = sub.add_parser("data", help="inspect a dataset folder")
-    d.add_argument("what", choices=["info"])
-    d.add_argument("folder", type=Path)
+    d.add_argument("what", metavar="ACTION", choices=["info"], help="info: frames, episodes, networks, size")
+    d.add_argument("folder", type=Path, help="dataset folder (what cosim collect or augment wrote)")
 
     a = sub.add_parser("augment", help="novel off-trajectory views of a collected dataset (128x128 + labels)")
-    a.add_argument("data", type=Path)
-    a.add_argument("--out", type=Path, required=True)
+    a.add_argument("data", type=Path, help="dataset folder written by cosim collect")
+    a.add_argument("--out", type=Path, required=True, help="augmented dataset folder")
     a.add_argument("--method", choices=["warp", "rerender", "none", "three_camera"], default="warp",
                    help="warp: the paper's depth warp; rerender: exact offset views; none: on-trajectory only; "
                         "three_camera: the rig's two side cameras beside the centre one (Bojarski et al.)")
-    a.add_argument("--views-fast", type=int, default=32, help="views per frame when the target is > 6 m/s (32)")
-    a.add_argument("--views-slow", type=int, default=22, help="views per frame otherwise (22)")
-    a.add_argument("--lateral-step", type=float, default=0.2, help="m between views of the lateral sweep (0.2)")
-    a.add_argument("--seed", type=int, default=0)
+    a.add_argument("--views-fast", type=int, default=32, help="views per frame when the target is > 6 m/s")
+    a.add_argument("--views-slow", type=int, default=22, help="views per frame otherwise")
+    a.add_argument("--lateral-step", type=float, default=0.2, help="m between views of the lateral sweep")
+    a.add_argument("--seed", type=int, default=0, help="seed of the view sampling")
     a.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
+    a.add_argument("--depth-source", choices=["stored", "sgbm", "ground_truth"], default="stored",
+                   help="depth the warp uses: the collected depth_png (default), SGBM on the stored stereo pair, "
+                        "or ground truth (kept beside SGBM when collected with --depth-source sgbm)")
+
+    ed = sub.add_parser("eval-detector", help="Table III: detector error on LiDAR / SGBM / GT-depth point clouds")
+    ed.add_argument("suite", type=Path, help="suite YAML file: the episodes to evaluate on")
+    ed.add_argument("--out", type=Path, required=True, help="folder for table3.md, table3.json, samples.csv")
+    ed.add_argument("--every", type=int, default=5, help="evaluate every N-th frame of each episode (default 5)")
+    ed.add_argument("--figure", type=Path, default=None, help="also write a top-down point-cloud figure (PNG) (default: none)")
+    ed.add_argument("--seed", type=int, default=0, help="seeds the sampled gaps (default 0)")
+    ed.add_argument("--no-progress", action="store_true", help="no progress on stderr")
 
     ea = sub.add_parser("eval-augment", help="PSNR/SSIM of warp against rerender on collected frames")
-    ea.add_argument("data", type=Path)
+    ea.add_argument("data", type=Path, help="dataset folder written by cosim collect")
     ea.add_argument("--frames", type=int, default=6, help="moments to score (default 6)")
-    ea.add_argument("--figure", type=Path, default=None, help="also write the comparison figure (PNG)")
+    ea.add_argument("--figure", type=Path, default=None, help="also write the comparison figure (PNG) (default: none)")
     ea.add_argument("--episode", type=int, default=0, help="which collected episode (its index, default 0)")
-    ea.add_argument("--json", action="store_true", help="print JSON (the default)")
+    ea.add_argument("--json", action="store_true", help="accepted for scripts; the output is always JSON (default: JSON)")
 
     t = sub.add_parser("train", help="train the PoseCNN or the ControlMLP on an augmented dataset")
-    t.add_argument("kind", choices=["pose", "control"])
-    t.add_argument("--data", type=Path, required=True)
+    t.add_argument("kind", metavar="MODEL", choices=["pose", "control"],
+                   help="pose: the PoseCNN (image -> target pose); control: the ControlMLP (pose -> controls)")
+    t.add_argument("--data", type=Path, required=True, help="augmented dataset folder (cosim augment)")
     t.add_argument("--out", type=Path, required=True, help="run folder (resumable: rerun the same command)")
     t.add_argument("--epochs", type=int, default=120, help="default 120 (the released schedule)")
-    t.add_argument("--batch-size", type=int, default=256)
+    t.add_argument("--batch-size", type=int, default=256, help="samples per batch")
     t.add_argument("--backbone", choices=["alexnet", "compact"], default="alexnet", help="pose only")
     t.add_argument("--lr-milestones", type=int, nargs="*", default=[20, 75], help="epochs where lr drops")
-    t.add_argument("--max-minutes", type=float, default=None, help="stop cleanly after this long")
-    t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: torch's default)")
+    t.add_argument("--max-minutes", type=float, default=None, help="stop cleanly after this long (default: no limit)")
+    t.add_argument("--seed", type=int, default=0, help="seed of initialisation, split and batch order")
+    t.add_argument("--threads", type=int, default=0, help="torch CPU threads; 0: torch's own choice (default: 0)")
     t.add_argument("--device", choices=["auto", "cpu", "cuda"], default="auto",
                    help="auto: a GPU when torch sees one, else the CPU (deterministic there) (default auto)")
-    t.add_argument("--no-progress", action="store_true")
+    t.add_argument("--no-progress", action="store_true", help="no progress bar or lines on stderr")
 
     rp = sub.add_parser("reproduce", help="the paper's comparison end to end: collect, augment, train, evaluate, "
                                           "report (resumable: rerun the same command)")
@@ -96,20 +161,37 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--out", type=Path, required=True, help="reproduction folder (report.md, tables.json)")
     rp.add_argument("--methods", nargs="+", default=None, metavar="METHOD",
                     help="only these rows (and what they build on); default: all")
+    rp.add_argument("--workers", type=int, default=None,
+                    help="parallel episodes in collection and evaluation (default: the preset's)")
+    rp.add_argument("--backend", choices=["local", "ray"], default="local",
+                    help="where episodes run: local processes or a Ray cluster (default local)")
+    rp.add_argument("--ray-address", default=None, help="Ray cluster address (default: start a local one)")
     rp.add_argument("--no-progress", action="store_true", help="no stage lines on stderr")
 
     bt = sub.add_parser("batch", help="run a suite of episodes")
-    bt.add_argument("suite", type=Path)
-    bt.add_argument("--workers", type=int, default=1)
-    bt.add_argument("--backend", choices=["local", "ray"], default="local")
-    bt.add_argument("--ray-address", default=None)
-    bt.add_argument("--out", type=Path, default=None)
-    bt.add_argument("--no-progress", action="store_true")
+    bt.add_argument("suite", type=Path, help="suite YAML file (see docs/batch.md)")
+    bt.add_argument("--workers", type=int, default=1, help="episodes run in parallel")
+    bt.add_argument("--backend", choices=["local", "ray"], default="local",
+                    help="where episodes run: local processes or Ray")
+    bt.add_argument("--ray-address", default=None, help="Ray cluster address (default: start a local Ray)")
+    bt.add_argument("--out", type=Path, default=None, help="output folder (default: runs/batch/<suite name>)")
+    bt.add_argument("--no-progress", action="store_true",
+                    help="no progress bar (terminal) or progress lines (otherwise) on stderr")
+    bt.add_argument("--max-episodes", type=int, default=None, metavar="N",
+                    help="run a suite of more episodes than the usual limit, up to N (default: 10000, "
+                         "docs/batch.md)")
     return p
 
 
 def main(argv=None) -> int:
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args = parser.parse_args(argv)
+    from .outputs import current_command, set_command
+
+    set_command(sys.argv[1:] if argv is None else argv)  # recorded in output markers and resume hints
+    if args.command is None:  # `cosim` alone: the help, as a usage error
+        parser.print_help(sys.stderr)
+        return 2
     logging.basicConfig(level=os.environ.get("COSIM_LOG_LEVEL", "WARNING"), format="%(levelname)s %(name)s: %(message)s")
     try:
         return _dispatch(args)
@@ -117,7 +199,8 @@ def main(argv=None) -> int:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("cosim: interrupted", file=sys.stderr)
+        print(f"cosim: interrupted; {_RESUME.get(args.command, 'run it again with')}: {current_command()}",
+              file=sys.stderr)
         return 130
     except BrokenPipeError:  # e.g. `cosim networks | head`: the reader left; not an error of ours
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
@@ -133,13 +216,25 @@ def main(argv=None) -> int:
         return 1
 
 
+# What Ctrl-C says: resumable commands continue where they stopped when run again.
+_RESUME = {name: "to resume, run the same command" for name in ("batch", "collect", "augment", "train", "reproduce")}
+_RESUME["run"] = "nothing was written; to run it, use the same command"
+
+
 def _dispatch(args) -> int:
     if args.command == "run":
         return _cmd_run(args)
     if args.command == "networks":
-        from .networks import format_network_table, list_networks, network_stats
+        from .networks import format_network_listing, list_networks
 
-        print(format_network_table([network_stats(ref.path, name=ref.name) for ref in list_networks()]))
+        if args.networks_action == "import":
+            from .osm import import_osm
+
+            ref = import_osm(args.osm, args.name, replace=args.force)
+            print(format_network_listing([ref]))
+            print(f"stored in {ref.path.parent}; scenarios name it network: {ref.name}")
+            return 0
+        print(format_network_listing(list_networks()))
         return 0
     if args.command == "render":
         return _cmd_render(args)
@@ -152,10 +247,18 @@ def _dispatch(args) -> int:
     if args.command == "reproduce":
         from .learning.reproduce import reproduce
 
-        print(json.dumps(reproduce(args.preset, args.out, progress=not args.no_progress, methods=args.methods)))
+        print(json.dumps(reproduce(args.preset, args.out, progress=not args.no_progress, methods=args.methods,
+                                   workers=args.workers, backend=args.backend, ray_address=args.ray_address)))
         return 0
     if args.command in ("collect", "data", "augment", "eval-augment", "train"):
         return _cmd_learning(args)
+    if args.command == "eval-detector":
+        from .eval_detector import EvalConfig, evaluate_suite
+
+        result = evaluate_suite(args.suite, args.out, EvalConfig(every_frames=args.every, seed=args.seed),
+                                progress=not args.no_progress, figure=args.figure)
+        print(json.dumps(result))
+        return 0
     raise AssertionError(args.command)
 
 
@@ -168,12 +271,14 @@ def _cmd_run(args) -> int:
         overrides.append("output.video=true")
     scenario = load_scenario(args.scenario, overrides)
     out = args.out or default_out_dir(scenario)
-    result = run(scenario, out, progress=not args.no_progress and sys.stderr.isatty())
+    result = run(scenario, out, progress=not args.no_progress)
     s = result.summary
     print(json.dumps({k: s[k] for k in ("status", "route_completion", "route_completion_distance",
                                          "infraction_score", "driving_score", "mte", "cd", "collisions",
                                          "lane_invasions", "mpc_failures", "seed") if k in s}))
-    print(f"wrote {Path(out).resolve()}", file=sys.stderr)
+    taken = args.out is None and not scenario.output.dir and Path(out).name != scenario.title
+    print(f"wrote {Path(out).resolve()}" + (f" (runs/{scenario.title} holds an earlier result)" if taken else ""),
+          file=sys.stderr)
     return 0
 
 
@@ -181,8 +286,11 @@ def _cmd_render(args) -> int:
     from .scenario import load_scenario
     from .loop import render_moment
 
+    from .outputs import check_folder
+
     scenario = load_scenario(args.scenario, list(args.overrides))
-    out = args.out or Path("renders") / scenario.name
+    out = args.out or Path("renders") / scenario.title
+    check_folder(out, "render")  # before the episode steps to --at; render_moment opens it after
     for path in render_moment(scenario, args.at, out):
         print(path)
     return 0
@@ -193,7 +301,8 @@ def _cmd_learning(args) -> int:
         from .learning.collect import collect
 
         result = collect(args.suite, args.out, workers=args.workers, every_frames=args.every, driver=args.driver,
-                         backend=args.backend, progress=not args.no_progress)
+                         backend=args.backend, progress=not args.no_progress, label_source=args.label_source,
+                         depth_source=args.depth_source)
         print(json.dumps(result))
         return 0 if not result["failed"] else 1
     if args.command == "data":
@@ -215,7 +324,7 @@ def _cmd_learning(args) -> int:
                     "lateral_step_m": "--lateral-step"}.get(exc.field, exc.field)
             raise UserError(f"{flag}: {exc.detail}") from None
         print(json.dumps(augment_dataset(args.data, args.out, args.method, cfg, seed=args.seed,
-                                          workers=args.workers)))
+                                          workers=args.workers, depth_source=args.depth_source)))
         return 0
     if args.command == "eval-augment":
         from .learning.pipeline import eval_augment
@@ -244,8 +353,17 @@ def _cmd_bench(args) -> int:
     from . import bench
 
     fn = {"mpc": bench.bench_mpc, "render": bench.bench_render, "batch": bench.bench_batch,
-          "env": bench.bench_env, "augment": bench.bench_augment, "policy": bench.bench_policy}[args.what]
-    kwargs = {k: v for k, v in (("steps", args.steps), ("network", args.network)) if v is not None}
+          "env": bench.bench_env, "augment": bench.bench_augment, "policy": bench.bench_policy,
+          "lidar": bench.bench_lidar, "stereo": bench.bench_stereo}[args.what]
+    from .scenario import parse_override
+
+    overrides = dict(parse_override(o) for o in args.overrides)
+    network = overrides.pop("network", args.network)
+    if overrides and args.what not in ("mpc", "env"):
+        raise UserError(f"--set {next(iter(overrides))}: bench {args.what} takes only --set network=...")
+    kwargs = {k: v for k, v in (("steps", args.steps), ("network", network)) if v is not None}
+    if args.what in ("mpc", "env"):
+        kwargs.update(overrides=overrides, progress=not args.no_progress)
     result = fn(**kwargs)
     print(json.dumps(result, sort_keys=True))
     return 0

@@ -121,7 +121,7 @@ class Episode:
         self.stage_s = dict.fromkeys(STAGES, 0.0)  # wall time per stage, for `cosim bench env`
         self.status, self.frames_survived, self.teleports = RUNNING, s.n_steps, 0
         self.wall_start = time.perf_counter()
-        traffic = Traffic(s, self.net_path, self.work_dir / "sumo.log", random_edges=self.roadmap.passenger_core)
+        traffic = Traffic(s, self.net_path, self.work_dir / "sumo.log", route_graph=self.roadmap.route_graph)
         traffic.start()
         self._traffic = traffic
         self._started = True
@@ -305,6 +305,13 @@ class Episode:
         teleports = self._traffic.teleports if self._traffic is not None else self.teleports
         summary.update(teleports=int(teleports), network_path=str(self.net_path))
         return summary
+
+    def target_route_ahead(self) -> tuple[str, ...]:
+        """The target's remaining route edges, its current edge first; () once it is gone."""
+        traffic = self._traffic
+        if traffic is None or traffic.status.state != "running":
+            return ()
+        return traffic.target_route_ahead()
 
     @property
     def events_list(self) -> list:

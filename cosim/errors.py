@@ -1,5 +1,34 @@
 """One error hierarchy. The CLI maps user errors to exit code 2 and everything else to 1."""
 
+import reprlib
+
+_BRIEF = reprlib.Repr()
+_BRIEF.maxlevel, _BRIEF.maxlist, _BRIEF.maxtuple, _BRIEF.maxdict, _BRIEF.maxset = 2, 4, 4, 4, 4
+_BRIEF.maxstring, _BRIEF.maxlong, _BRIEF.maxother = 60, 40, 60
+
+
+def brief(value, limit: int = 80) -> str:
+    """repr(value) cut to about `limit` characters, without building the whole repr first.
+
+    Error messages format user values through this: a nested value from a YAML alias bomb has a
+    repr of gigabytes."""
+    if isinstance(value, str):
+        text = repr(value[:limit])
+    else:
+        try:
+            text = _BRIEF.repr(value)
+        except ValueError:  # an int beyond Python's 4300-digit repr limit
+            text = "<a very large number>"
+    text = text.replace("\n", " ")
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def brief_key(key, limit: int = 60) -> str:
+    """A mapping key for a message: a string as it is (cut to `limit`), anything else via brief."""
+    if isinstance(key, str):
+        return key if len(key) <= limit else key[:limit - 3] + "..."
+    return brief(key, limit)
+
 
 class CosimError(Exception):
     """Base of every error cosim raises on purpose."""
@@ -31,6 +60,10 @@ class OutputError(UserError):
 
 class SumoError(CosimError):
     """SUMO failed while running (not caused by user input)."""
+
+
+class ScoringError(CosimError):
+    """The episode ran but its metrics could not be computed; the per-step log is kept."""
 
 
 class SolverError(CosimError):

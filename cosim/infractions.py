@@ -24,6 +24,8 @@ many frames is counted once):
     not a lane change; a car leaving the road that way is counted as offroad);
   * markings of a road the subject's road passes over or under without a junction (SUMO networks
     are flat, so bridges overlap in x/y; `RoadMap.grade_separated` and `RoadMap.road_at`).
+- lane_invasion_ticks: the released code's counting, one per frame in which the footprint touches
+  any marking (after the same filters); riding along a line for 2 s counts 20.
 - red_lights: the footprint centre crosses the stop line of a signalised incoming lane, moving
   along it (within 60 degrees), into one of that lane's junction paths, while the link taken is
   red ('r'/'R'). The link is the one whose internal lanes the subject is on (its `lane_id`, else
@@ -81,6 +83,7 @@ class InfractionCounts:
     offroad: int = 0
     red_lights: int = 0
     lane_invasions: int = 0
+    lane_invasion_ticks: int = 0  # frames touching a marking (the released counting)
 
     @property
     def collisions(self) -> int:
@@ -97,10 +100,12 @@ class InfractionCounts:
             offroad=self.offroad + int(events.went_offroad),
             red_lights=self.red_lights + len(events.red_lights),
             lane_invasions=self.lane_invasions + len(events.lane_invasions),
+            lane_invasion_ticks=self.lane_invasion_ticks + int(bool(events.touching_markings)),
         )
 
 
-_COUNT_FIELDS = ("collisions_vehicle", "collisions_static", "offroad", "red_lights", "lane_invasions")
+_COUNT_FIELDS = ("collisions_vehicle", "collisions_static", "offroad", "red_lights", "lane_invasions",
+                 "lane_invasion_ticks")
 
 
 @dataclass(frozen=True)
@@ -187,8 +192,9 @@ class InfractionMonitor:
         ev = InfractionEvents(frame=frame, collided_with=collided, collision_static=static_hit,
                               went_offroad=went_offroad, red_lights=red, lane_invasions=invasions,
                               on_road=not off, touching_markings=frozenset(touching_ids))
-        if ev.any:
+        if ev.any or ev.touching_markings:
             self.counts = self.counts.plus(ev)
+        if ev.any:
             self._log(ev)
         return ev
 

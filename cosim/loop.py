@@ -17,7 +17,9 @@ import numpy as np
 
 from .controllers import make_controller
 from .episode import Episode
+from .errors import CosimError, ScoringError
 from .interfaces import Controller
+from .record import FCD_FILE, REPLAY_ROUTES, ReplayRecorder, write_fcd
 from .scenario import Scenario
 from .world import WorldSnapshot
 
@@ -52,15 +54,18 @@ def build_controllers(scenario: Scenario, episode: Episode) -> tuple[Controller,
 
 def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
                 frame_hook: Optional[FrameHook] = None, stop_at_frame: Optional[int] = None,
-                collect_solve_times: bool = False) -> EpisodeResult:
+                collect_solve_times: bool = False,
+                on_log: Optional[Callable[[dict, dict], None]] = None) -> EpisodeResult:
     """Run one pursuit episode: a short driver over `Episode` that feeds the recorders (per-step log
-    inside the episode, logged camera frames, video). `work_dir` receives SUMO's log (and the video)."""
+    inside the episode, logged camera frames, video, SUMO replay). `work_dir` receives SUMO's log, the
+    replay routes and fcd.xml (cosim.record) and the video."""
     bar = _progress_bar(scenario.n_steps, scenario.name, progress)
     frames: dict[int, dict[str, np.ndarray]] = {}
     video = None
     try:
         with Episode(scenario, work_dir) as episode:
             driver, expert = build_controllers(scenario, episode)
+            replay = ReplayRecorder(scenario, episode.roadmap)
             if scenario.output.video:
                 from .render.video import EpisodeVideo
 
@@ -80,10 +85,12 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
                     diagnostics.update({f"expert_{k}": v for k, v in expert.info().items()})
                 if frame_hook is not None:
                     frame_hook(world, data)
+                replay.observe(world)
                 if every and world.frame % every == 0:
                     frames[world.frame] = {"rgb": data["main"].copy()}
                 if video is not None:
-                    video.add(world, episode.sensors["camera"].last_frames["main"])
+                    video.add(world, episode.sensors["camera"].last_frames["main"], episode.target_route_ahead(),
+                              lidar=data.get("lidar"))
                 result = episode.step(u, label=label, diagnostics=diagnostics)
                 if not result.done and stop_at_frame is not None and world.frame >= stop_at_frame:
                     episode.status = "stopped"
@@ -91,7 +98,17 @@ def run_episode(scenario: Scenario, work_dir: Path, progress: bool = False,
                     break
                 bar.update(1)
                 obs = result.observation
-            summary = episode.summary(driver)
+            if on_log is not None:  # the per-step log first: a scoring failure must not lose the run
+                on_log(episode.log, episode.target_track)
+            try:
+                summary = episode.summary(driver)
+            except CosimError:
+                raise
+            except Exception as exc:
+                raise ScoringError(f"{type(exc).__name__}: {exc}") from exc
+            replay.write_routes(Path(work_dir) / REPLAY_ROUTES)
+            write_fcd(Path(work_dir) / FCD_FILE, episode.log, episode.target_track, scenario.step_s,
+                      scenario.ego.length_m, scenario.target.length_m)
             wall_s = time.perf_counter() - episode.wall_start
             timings = _timings(episode.timings, wall_s, episode.steps_logged, collect_solve_times)
             return EpisodeResult(scenario=scenario, net_path=episode.net_path, summary=summary, log=episode.log,
@@ -127,14 +144,17 @@ class _NoBar:
 
 
 def _progress_bar(total: int, name: str, enabled: bool):
+    """A bar on a terminal, a line every few seconds otherwise (cosim.progress)."""
     if not enabled:
         return _NoBar()
-    from tqdm import tqdm
+    from .progress import Progress
 
-    # A dup of the terminal's stderr: SUMO's stderr is redirected to its log while it runs.
-    console = os.fdopen(os.dup(sys.stderr.fileno()), "w")
-    return _ClosingBar(tqdm(total=total, desc=name, unit="step", file=console, leave=False, dynamic_ncols=True),
-                       console)
+    # A dup of stderr: SUMO's stderr (fd 2) is redirected to its log while libsumo runs.
+    try:
+        console = os.fdopen(os.dup(sys.stderr.fileno()), "w")
+    except (AttributeError, OSError, ValueError):  # a stream without a descriptor (captured output)
+        return Progress(total, name, "step", stream=sys.stderr)
+    return _ClosingBar(Progress(total, name, "step", stream=console), console)
 
 
 class _ClosingBar:
@@ -157,8 +177,11 @@ def render_moment(scenario: Scenario, at_s: float, out_dir: Path) -> list[Path]:
         raise ScenarioError(f"--at: {at_s} is outside the scenario's duration [0, {scenario.duration_s}] s")
     frame = min(scenario.n_steps - 1, int(round(at_s / scenario.step_s)))
     camera = scenario.sensors.camera
-    quiet = replace(scenario, sensors=scenario.sensors.with_section("camera", replace(camera, enabled=False)),
-                    output=replace(scenario.output, video=False))
+    try:  # step without rendering, unless the driver itself looks through the camera (a learned policy)
+        quiet = replace(scenario, sensors=scenario.sensors.with_section("camera", replace(camera, enabled=False)),
+                        output=replace(scenario.output, video=False))
+    except ScenarioError:
+        quiet = replace(scenario, output=replace(scenario.output, video=False))
     with Episode(quiet) as episode:
         driver, _ = build_controllers(quiet, episode)
         driver.reset()
@@ -171,8 +194,9 @@ def render_moment(scenario: Scenario, at_s: float, out_dir: Path) -> list[Path]:
     from .render.io import write_frame_images
     from .render.session import RenderSession
 
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    from .outputs import open_folder
+
+    out_dir = open_folder(Path(out_dir), "render")  # new, empty or an earlier render folder (cosim.outputs)
     with RenderSession(net_path, camera, scenario.seed) as session:
         rendered = session.render(world, "main")
     return list(write_frame_images(rendered, out_dir, f"{scenario.name}_t{at_s:06.2f}s"))

@@ -285,16 +285,17 @@ def matched_translation_errors(ego_xyyaw, target_xyyaw, pairs) -> np.ndarray:
     return np.linalg.norm(ego[pairs[:, 0], :2] - target[pairs[:, 1], :2], axis=1)
 
 
-def mean_translation_error(ego_xyyaw, target_xyyaw, variant: str = "code") -> MTEResult:
+def mean_translation_error(ego_xyyaw, target_xyyaw, variant: str = "code", method: str = "auto") -> MTEResult:
     """MTE over Hungarian-matched poses.
 
     Start at the ego sample closest to the target's first pose; match ego[start:] to all target poses
-    with linear_sum_assignment on the pose distance (x, y, wrapped yaw); T_i is the translation of
+    with a minimum-cost assignment on the pose distance (x, y, wrapped yaw); T_i is the translation of
     the target pose in the matched ego pose's frame, so |T_i| = |p_target - p_ego|.
     'code' (released): mean |T_i| [m]. 'paper' (its Eq. MTE): mean |T_i|² [m²].
+    `method`: 'dense' (scipy's linear_sum_assignment on the full matrix, as released), 'sparse' (the
+    same optimum in memory linear in the frames, `min_cost_pose_matching`), 'auto' (dense up to
+    DENSE_MATCH_MAX_ENTRIES cells, sparse above).
     """
-    from scipy.optimize import linear_sum_assignment
-
     if variant not in ("code", "paper"):
         raise ValueError(f"variant must be 'code' or 'paper', got {variant!r}")
     ego = _as_poses("ego_xyyaw", ego_xyyaw, 3)[:, :3]
@@ -302,12 +303,162 @@ def mean_translation_error(ego_xyyaw, target_xyyaw, variant: str = "code") -> MT
     if len(ego) == 0 or len(target) == 0:
         return MTEResult(math.nan, np.zeros((0, 2), dtype=int), 0, 0)
     start = ego_start_index(ego, target)
-    cost = pose_distance_matrix(ego[start:], target)
-    rows, cols = linear_sum_assignment(cost)
+    rows, cols = min_cost_pose_matching(ego[start:], target, method)
     pairs = np.stack([rows + start, cols], axis=1).astype(int)
     translation = matched_translation_errors(ego, target, pairs)
     value = float(np.mean(translation if variant == "code" else translation ** 2))
     return MTEResult(value, pairs, len(pairs), start)
+
+
+# The dense matrix is used up to this many cells (32 MB of float64, a 200 s episode at 0.1 s); above,
+# the sparse matching, which finds the same optimum in memory linear in the number of frames.
+DENSE_MATCH_MAX_ENTRIES = 4_000_000
+SPARSE_MATCH_MAX_EDGES = 40_000_000  # candidate edges (about 1 GB with the solver's copies)
+_SPARSE_K0 = 16  # first candidates per pose: its nearest poses of the other trajectory
+_SPARSE_GROWTH = 4  # an unsure row's candidates grow by this factor per round
+_SPARSE_SPREAD = 8  # ... and so do those of the rows this many frames before and after it
+
+
+class MatchingTooLarge(Exception):
+    """The sparse matching would need more candidate edges than SPARSE_MATCH_MAX_EDGES."""
+
+
+def pose_pair_cost(a_xyyaw: np.ndarray, b_xyyaw: np.ndarray) -> np.ndarray:
+    """Pose distance of row k of a to row k of b (the diagonal of pose_distance_matrix)."""
+    dx, dy = a_xyyaw[:, 0] - b_xyyaw[:, 0], a_xyyaw[:, 1] - b_xyyaw[:, 1]
+    dyaw = wrap_angle(a_xyyaw[:, 2] - b_xyyaw[:, 2])
+    return np.sqrt(dx * dx + dy * dy + dyaw * dyaw)
+
+
+def min_cost_pose_matching(a_xyyaw, b_xyyaw, method: str = "auto") -> tuple[np.ndarray, np.ndarray]:
+    """Rows of a matched to rows of b, min(len a, len b) pairs, minimising the summed pose distance.
+
+    Returns (ia, ib), sorted by ia, as scipy's linear_sum_assignment on pose_distance_matrix(a, b).
+    """
+    if method not in ("auto", "dense", "sparse"):
+        raise ValueError(f"method must be 'auto', 'dense' or 'sparse', got {method!r}")
+    a, b = np.asarray(a_xyyaw, dtype=float)[:, :3], np.asarray(b_xyyaw, dtype=float)[:, :3]
+    if len(a) == 0 or len(b) == 0:
+        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+    if method == "dense" or (method == "auto" and len(a) * len(b) <= DENSE_MATCH_MAX_ENTRIES):
+        from scipy.optimize import linear_sum_assignment
+
+        rows, cols = linear_sum_assignment(pose_distance_matrix(a, b))
+        return rows.astype(int), cols.astype(int)
+    if len(a) <= len(b):
+        return _sparse_matching(a, b)
+    ib, ia = _sparse_matching(b, a)
+    order = np.argsort(ia, kind="stable")
+    return ia[order], ib[order]
+
+
+def _periodic_poses(poses: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """(x, y) from `origin` and yaw in [0, 2π): the coordinates of the k-d tree that wraps yaw."""
+    out = np.empty((len(poses), 3))
+    out[:, :2] = poses[:, :2] - origin
+    yaw = np.mod(poses[:, 2], 2.0 * np.pi)
+    yaw[yaw >= 2.0 * np.pi] = 0.0  # np.mod of a tiny negative number rounds up to 2π
+    out[:, 2] = yaw
+    return out
+
+
+def _sparse_matching(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The assignment of every row of a (len a <= len b) to a distinct row of b of least total cost.
+
+    Candidate edges: each row's k nearest poses of b (a periodic k-d tree: its distance is the pose
+    distance) plus the time-aligned edge, which makes a full matching exist. scipy's LAPJVsp solves
+    that sparse problem; shortest paths then give LP duals (u for rows, v <= 0 for columns, tight on
+    the matched edges). A missing edge (i, j) costs at least row i's k-th neighbour distance r_i, so
+    if u_i < r_i for every row, no missing edge can have a negative reduced cost: the sparse optimum
+    is the dense one. Rows that fail the test get twice as many neighbours, until none does.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import min_weight_full_bipartite_matching
+    from scipy.spatial import cKDTree
+
+    n_a, n_b = len(a), len(b)
+    both = np.concatenate([a[:, :2], b[:, :2]])
+    origin = both.min(axis=0)
+    extent = both.max(axis=0) - origin
+    # A box three times the extent: wrapping x or y never yields a shorter distance; yaw wraps at 2π.
+    box = [3.0 * extent[0] + 1.0, 3.0 * extent[1] + 1.0, 2.0 * np.pi]
+    pa = _periodic_poses(a, origin)
+    tree = cKDTree(_periodic_poses(b, origin), boxsize=box)
+    k = np.full(n_a, min(_SPARSE_K0, n_b))
+    radius = np.full(n_a, np.inf)
+    edge_rows = [np.arange(n_a)]
+    edge_cols = [np.arange(n_a) + (n_b - n_a)]  # the time-aligned pairs: a full matching exists
+
+    def add_neighbours(rows: np.ndarray) -> None:
+        for kk in np.unique(k[rows]):
+            group = rows[k[rows] == kk]
+            dist, idx = tree.query(pa[group], k=int(kk))
+            dist, idx = np.asarray(dist).reshape(len(group), -1), np.asarray(idx).reshape(len(group), -1)
+            radius[group] = dist[:, -1] if kk < n_b else np.inf
+            edge_rows.append(np.repeat(group, idx.shape[1]))
+            edge_cols.append(idx.ravel())
+
+    add_neighbours(np.arange(n_a))
+    while True:
+        key = np.unique(np.concatenate(edge_rows).astype(np.int64) * n_b + np.concatenate(edge_cols))
+        if len(key) > SPARSE_MATCH_MAX_EDGES:
+            raise MatchingTooLarge(f"the matching needs more than {SPARSE_MATCH_MAX_EDGES} candidate edges")
+        edge_rows, edge_cols = [key // n_b], [key % n_b]
+        rows, cols = edge_rows[0], edge_cols[0]
+        cost = pose_pair_cost(a[rows], b[cols])
+        # Every full matching has n_a edges, so a constant added to all costs changes no choice; it
+        # keeps zero-cost edges, which a sparse matrix would drop.
+        shift = 1.0 + float(cost.max())
+        graph = csr_matrix((cost + shift, (rows, cols)), shape=(n_a, n_b))
+        match_rows, match_cols = min_weight_full_bipartite_matching(graph)
+        match = np.empty(n_a, dtype=np.int64)
+        match[match_rows] = match_cols
+        matched_cost = pose_pair_cost(a, b[match])
+        tol = 1e-9 * shift
+        # First widen the rows matched outside their own neighbours (cheap); then certify with duals.
+        unsure = np.flatnonzero(matched_cost >= radius)
+        if not len(unsure):
+            v = _column_potentials(rows, cols, cost, match, matched_cost, n_b, tol)
+            u = matched_cost - v[match]
+            unsure = np.flatnonzero(u + tol >= radius)
+        if not len(unsure):
+            return np.arange(n_a), match.astype(int)
+        # Unsure rows come in runs (a stop, a loop back): widen their neighbours in time too.
+        spread = np.unique(np.clip(unsure[:, None] + np.arange(-_SPARSE_SPREAD, _SPARSE_SPREAD + 1), 0, n_a - 1))
+        grow = spread[k[spread] < np.minimum(_SPARSE_GROWTH * k[unsure].max(), n_b)]
+        k[grow] = np.minimum(_SPARSE_GROWTH * k[grow], n_b)
+        add_neighbours(grow)
+
+
+def _column_potentials(rows, cols, cost, match, matched_cost, n_cols: int, tol: float) -> np.ndarray:
+    """Column duals v <= 0 of an optimal sparse matching: v_j <= v_m(i) + c_ij - c_im(i) on every edge,
+    v = 0 on unmatched columns; the largest such v, by Bellman-Ford from v = 0 (active set)."""
+    src = match[rows]
+    weight = cost - matched_cost[rows]
+    keep = cols != src
+    src, dst, weight = src[keep], cols[keep], weight[keep]
+    order = np.argsort(src, kind="stable")
+    src, dst, weight = src[order], dst[order], weight[order]
+    starts = np.searchsorted(src, np.arange(n_cols + 1))
+    matched = np.zeros(n_cols, dtype=bool)
+    matched[match] = True
+    v = np.zeros(n_cols)
+    active = np.flatnonzero(matched)
+    for _ in range(n_cols + 1):
+        counts = starts[active + 1] - starts[active]
+        if not counts.sum():
+            return v
+        first = np.repeat(starts[active] - np.cumsum(counts) + counts, counts) + np.arange(counts.sum())
+        candidate = v[src[first]] + weight[first]
+        better = candidate < v[dst[first]] - tol
+        if not better.any():
+            return v
+        targets = dst[first][better]
+        if not matched[targets].all():  # a cheaper augmenting path: the matching was not optimal
+            raise MatchingTooLarge("the sparse matching did not converge (unmatched column improved)")
+        np.minimum.at(v, targets, candidate[better])
+        active = np.unique(targets)
+    raise MatchingTooLarge("the sparse matching did not converge (negative cycle)")
 
 
 def control_difference(ego_controls, target_controls, pairs) -> float:
@@ -320,6 +471,13 @@ def control_difference(ego_controls, target_controls, pairs) -> float:
     if pairs[:, 0].max() >= len(ego) or pairs[:, 1].max() >= len(target) or pairs.min() < 0:
         raise ValueError("pairs index outside the control arrays")
     return float(np.mean(np.linalg.norm(ego[pairs[:, 0]] - target[pairs[:, 1]], axis=1)))
+
+
+def released_control_timing(controls) -> np.ndarray:
+    """Row k = the control that moved the car into frame k (row 0 = (0, 0)), as the released code
+    logged it; cosim's own rows are the control leaving frame k. (M, 2) -> (M, 2)."""
+    controls = _as_poses("controls", np.asarray(controls, dtype=float).reshape(-1, 2), 2)[:, :2]
+    return np.concatenate([np.zeros((min(1, len(controls)), 2)), controls[:-1]], axis=0)
 
 
 def target_equivalent_controls(model, target_xyyawv, dt: float) -> np.ndarray:
@@ -412,7 +570,26 @@ def _counts(name: str, counts) -> dict[str, int]:
             raise ValueError(f"{name}.{field_name} must be >= 0, got {value}")
         out[field_name] = value
     out["collisions"] = out["collisions_vehicle"] + out["collisions_static"]
+    # The released counting (frames touching a marking); None from objects that do not keep it.
+    ticks = getattr(counts, "lane_invasion_ticks", None)
+    out["lane_invasion_ticks"] = None if ticks is None else int(ticks)
     return out
+
+
+def _released_lane_invasions(ego: dict, target: dict) -> dict:
+    """IC with the released lane-invasion counting (one per frame in contact); None where the
+    counts do not keep it."""
+    ego_ticks, target_ticks = ego["lane_invasion_ticks"], target["lane_invasion_ticks"]
+    if ego_ticks is None or target_ticks is None:
+        return dict.fromkeys(("lane_invasions_code", "target_lane_invasions_code", "infraction_coefficient_code",
+                              "infraction_coefficient_relative_code"))
+    return {
+        "lane_invasions_code": ego_ticks,
+        "target_lane_invasions_code": target_ticks,
+        "infraction_coefficient_code": infraction_coefficient(ego_ticks, ego["collisions"]),
+        "infraction_coefficient_relative_code": infraction_coefficient_relative(
+            ego_ticks, ego["collisions"], target_ticks, target["collisions"]),
+    }
 
 
 def _json_number(value: float):
@@ -466,12 +643,15 @@ def summarize_episode(*, ego_xyyaw, ego_v, ego_controls, target_xyyawv,
     if m:
         target_controls = target_equivalent_controls(model, target_seen, dt)
         cd = control_difference(ego[:, 4:6], target_controls, mte.pairs)
+        # The released timing for both cars: row k is the control that moved the car into frame k.
+        cd_code = control_difference(released_control_timing(ego[:, 4:6]),
+                                     released_control_timing(target_controls), mte.pairs)
         gaps = np.linalg.norm(ego[:, :2] - target_seen[:, :2], axis=1)
         mean_gap, mean_dv = float(gaps.mean()), float(np.abs(ego[:, 3] - target_seen[:, 3]).mean())
         ranges = speed_accel_difference_by_range(ego[:, :2], ego[:, 3], target_seen[:, :2], target_seen[:, 3],
                                                  dt, speed_edges, ego_start=mte.start_index)
     else:
-        cd = mean_gap = mean_dv = math.nan
+        cd = cd_code = mean_gap = mean_dv = math.nan
         ranges = speed_accel_difference_by_range(np.zeros((0, 2)), [], target_seen[:, :2], target_seen[:, 3],
                                                  dt, speed_edges)
 
@@ -491,6 +671,7 @@ def summarize_episode(*, ego_xyyaw, ego_v, ego_controls, target_xyyawv,
         "mte_paper": _json_number(mte_paper),
         "mte_pairs": mte.n,
         "cd": _json_number(cd),
+        "cd_code": _json_number(cd_code),
         "collisions": ego_infractions["collisions"],
         "collisions_vehicle": ego_infractions["collisions_vehicle"],
         "collisions_static": ego_infractions["collisions_static"],
@@ -499,6 +680,7 @@ def summarize_episode(*, ego_xyyaw, ego_v, ego_controls, target_xyyawv,
         "red_light_violations": ego_infractions["red_lights"],
         "target_collisions": target_infractions["collisions"],
         "target_lane_invasions": target_infractions["lane_invasions"],
+        **_released_lane_invasions(ego_infractions, target_infractions),
         "mean_gap_m": _json_number(mean_gap),
         "mean_abs_speed_diff_mps": _json_number(mean_dv),
         "speed_ranges": [

@@ -186,7 +186,7 @@ class RoadMap:
         """Parse a .net.xml (cached by resolved path and mtime)."""
         p = Path(path)
         if not p.is_file():
-            raise NetworkError(f"SUMO network file not found: {p}")
+            raise NetworkError(f"{p}: SUMO network file not found")
         st = p.stat()
         return _cached_from_net(str(p.resolve()), st.st_mtime_ns, st.st_size)
 
@@ -197,7 +197,7 @@ class RoadMap:
         try:
             net = sumolib.net.readNet(path, withInternal=True)
         except Exception as exc:  # sumolib raises plain exceptions on malformed XML
-            raise NetworkError(f"cannot read SUMO network {path}: {exc}") from exc
+            raise NetworkError(f"{path}: cannot be read as a SUMO network: {exc}") from exc
         lanes = _build_lanes(net)
         lane_by_id = {lane.id: lane for lane in lanes}
         junctions = _build_junctions(net, lane_by_id)
@@ -205,11 +205,13 @@ class RoadMap:
         tls_links, stop_lines = _build_signals(net, lane_by_id)
         edge_nodes = {e.getID(): (e.getFromNode().getID(), e.getToNode().getID())
                       for e in net.getEdges(withInternal=False) if e.getFunction() == ""}
-        from .networks import largest_component_of_net
+        from .networks import route_graph_of_net
 
         roadmap = cls(lanes, junctions, markings, tls_links, stop_lines, source=path, edge_nodes=edge_nodes)
-        # Edges of the largest strongly connected part for passenger cars: random routes stay in it.
-        roadmap.passenger_core = largest_component_of_net(net)
+        # Where random routes go and what they pass (largest strongly connected part, roundabout
+        # rings, intersections), from the net parsed here already.
+        roadmap.route_graph = route_graph_of_net(net)
+        roadmap.passenger_core = roadmap.route_graph.core
         return roadmap
 
     def _grade_separated_edges(self) -> dict[str, frozenset[str]]:

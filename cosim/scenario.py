@@ -15,11 +15,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Union
 
-import yaml
 
 from .ego import BicycleParams, PaperModelParams
-from .errors import FieldError, ScenarioError
+from .errors import FieldError, ScenarioError, brief, brief_key
 from .networks import looks_like_path
+from .yamlio import loads as _yaml_loads, read_yaml_mapping  # noqa: F401  (read_yaml_mapping: used by suites)
 
 
 @dataclass(frozen=True)
@@ -50,10 +50,21 @@ class TargetConfig:
     # False (as the released evaluation): lights turn green for the target's approach as it nears them.
     obey_red_lights: bool = False
     brakes: tuple[BrakeEvent, ...] = ()
+    # Random routes: each leg (the first route and every extension) is at least min_route_m long
+    # where the network allows; of route_candidates random legs the one through the most roundabouts,
+    # then the most intersections per km ("roundabouts"), or the most intersections per km
+    # ("junctions"), is driven; "none": the first long enough (the choice before route preferences).
+    min_route_m: float = 300.0
+    route_preference: Literal["roundabouts", "junctions", "none"] = "roundabouts"
+    route_candidates: int = 8
 
     def __post_init__(self):
         if self.route != "random" and len(self.route) == 0:
             raise FieldError("route", "must be 'random' or a non-empty list of edge ids")
+        if not self.min_route_m > 0:
+            raise FieldError("min_route_m", f"must be > 0, got {self.min_route_m}")
+        if self.route_candidates < 1:
+            raise FieldError("route_candidates", f"must be >= 1, got {self.route_candidates}")
         if not 0 < self.speed_factor <= 2:
             raise FieldError("speed_factor", f"must be in (0, 2], got {self.speed_factor}")
         for name in ("length_m", "width_m", "max_accel_mps2", "max_decel_mps2"):
@@ -195,8 +206,8 @@ class ComponentConfig(_Sections):
     def __post_init__(self):
         from . import registry
 
-        if not isinstance(self.type, str) or not self.type:
-            raise FieldError("type", f"must name a {self.KIND} type, got {self.type!r}")
+        if not isinstance(self.type, str) or not self.type or len(self.type) > 100:
+            raise FieldError("type", f"must name a {self.KIND} type, got {brief(self.type)}")
         if self.OPTIONAL and self.type == "none":
             return
         entry = registry.get(self.KIND, self.type)
@@ -230,7 +241,7 @@ class ComponentConfig(_Sections):
     def _from_mapping(cls, data: dict, prefix: str):
         kind = data.get("type", cls.DEFAULT_TYPE)
         if not isinstance(kind, str):
-            raise FieldError(f"{prefix}type", f"expected a string, got {kind!r}")
+            raise FieldError(f"{prefix}type", f"expected a string, got {brief(kind)}")
         return cls(type=kind, sections=cls._parse_sections(data, prefix, ("type",)))
 
     def to_dict(self) -> dict:
@@ -343,9 +354,9 @@ class CameraConfig:
             if view not in CAMERA_NAMES:
                 close = difflib.get_close_matches(view, CAMERA_NAMES, n=1, cutoff=0.5)
                 hint = f"; did you mean {close[0]!r}?" if close else f"; cameras: {', '.join(CAMERA_NAMES)}"
-                raise FieldError(f"views[{i}]", f"unknown camera {view!r}{hint}")
+                raise FieldError(f"views[{i}]", f"unknown camera {brief(view)}{hint}")
         if len(set(self.views)) != len(self.views):
-            raise FieldError("views", f"lists a camera twice: {list(self.views)}")
+            raise FieldError("views", f"lists a camera twice: {brief(list(self.views))}")
         if self.width_px < 8 or self.height_px < 8:
             raise FieldError("width_px", f"image must be at least 8x8 px, got {self.width_px}x{self.height_px}")
         if not 1 <= self.fov_deg < 179:
@@ -416,6 +427,8 @@ class OutputConfig:
     plot: bool = True
     dataset: bool = False  # also write dataset.npz (camera frames, depth, world, labels: cosim collect)
     dataset_every_frames: int = 1
+    # depth_png of the dataset: the renderer's z-depth, or SGBM on the stereo pair (GT then kept beside)
+    dataset_depth_source: Literal["ground_truth", "sgbm"] = "ground_truth"
 
     def __post_init__(self):
         if self.dataset_every_frames < 1:
@@ -440,20 +453,31 @@ class Scenario:
     sensors: SensorsConfig = field(default_factory=SensorsConfig)
     output: OutputConfig = OutputConfig()
     source: str = field(default="", compare=False)  # the YAML file it came from, for messages
+    label: str = field(default="", compare=False)  # what ran, when it is more than `name` (see title)
 
     def __post_init__(self):
-        if not self.name or any(c in self.name for c in "/\\\0"):
-            raise FieldError("name", f"must be a non-empty name without slashes, got {self.name!r}")
+        if not self.name or any(c in self.name for c in "/\\\0") or len(self.name) > 100:
+            raise FieldError("name", f"must be a non-empty name without slashes, at most 100 characters, "
+                             f"got {brief(self.name)}")
         if not self.network:
             raise FieldError("network", "must name a network")
+        if len(self.network) > 1000:
+            raise FieldError("network", f"a name or path of at most 1000 characters, got {len(self.network)}")
         if self.seed < 0 or self.seed >= 2**31:
             raise FieldError("seed", f"must be in [0, 2^31), got {self.seed}")
         if self.step_s <= 0:
             raise FieldError("step_s", f"must be > 0, got {self.step_s}")
+        if abs(self.step_s * 1000.0 - round(self.step_s * 1000.0)) > 1e-6:
+            # SUMO's clock counts whole milliseconds: 0.0333 would run SUMO at 0.033 s per step.
+            raise FieldError("step_s", f"must be a whole number of milliseconds (SUMO steps in ms), "
+                             f"got {self.step_s:g}; e.g. {max(0.001, round(self.step_s, 3)):g}")
         if self.duration_s <= 0:
             raise FieldError("duration_s", f"must be > 0, got {self.duration_s}")
         if self.duration_s < self.step_s:
             raise FieldError("duration_s", f"{self.duration_s} is shorter than one step ({self.step_s} s)")
+        if self.n_steps > MAX_STEPS:
+            raise FieldError("duration_s", f"{self.duration_s:g} s at step_s {self.step_s:g} is {self.n_steps} steps; "
+                             f"at most {MAX_STEPS} per episode")
         camera = self.sensors.camera
         for where, component in (("controller", self.controller), ("expert", self.expert),
                                  ("perception", self.perception)):
@@ -463,6 +487,10 @@ class Scenario:
                 raise FieldError("sensors.camera.views", f"{where}.type {component.type!r} reads the "
                                  f"{missing[0]!r} camera: set sensors.camera.enabled: true and list {missing[0]!r} "
                                  "in sensors.camera.views")
+            for sensor in getattr(component.params, "required_sensors", lambda: ())():
+                if sensor not in self.sensors.enabled_names():
+                    raise FieldError(f"sensors.{sensor}.enabled", f"{where}.type {component.type!r} reads "
+                                     f"sensors.{sensor}: set sensors.{sensor}.enabled: true")
         for i, brake in enumerate(self.target.brakes):
             if brake.at_s > self.duration_s:
                 raise FieldError(f"target.brakes[{i}].at_s", f"{brake.at_s} is after duration_s {self.duration_s}")
@@ -471,8 +499,15 @@ class Scenario:
     def n_steps(self) -> int:
         return int(round(self.duration_s / self.step_s))
 
+    @property
+    def title(self) -> str:
+        """What ran, for folder names and plot titles: the name, plus the network when an override
+        changed it (`roundabout-grid6`)."""
+        return self.label or self.name
+
     def to_dict(self) -> dict:
-        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self) if f.name != "source"}
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)
+                if f.name not in ("source", "label")}
 
 
 def _plain(value):
@@ -493,29 +528,30 @@ def load_scenario(path: str | Path, overrides: typing.Sequence[str] | typing.Map
     """Read a scenario YAML, apply `a.b=value` overrides, resolve relative paths, validate."""
     path = Path(path)
     data = read_yaml_mapping(path, "scenario", "scenario keys at the top level")
+    suite_keys = sorted(set(data) & {"base", "set", "matrix", "episodes"})  # no scenario has these
+    if suite_keys:
+        raise ScenarioError(f"{path}: this is a suite (it has {', '.join(suite_keys)}), not a scenario; "
+                            f"run it with: cosim batch {path}")
     data = _resolve_paths(data, path.parent)
+    file_network = data.get("network")
     # Paths given as overrides are the caller's: relative to the current folder, not the YAML's.
     items = overrides.items() if isinstance(overrides, typing.Mapping) else [parse_override(o) for o in overrides]
-    data = apply_overrides(data, {key: _resolve_override_path(key, value) for key, value in items})
-    return dataclasses.replace(scenario_from_dict(data, source=str(path)), source=str(path))
+    items = [(key, _resolve_override_path(key, value)) for key, value in items]
+    data = apply_overrides(data, dict(items))
+    scenario = scenario_from_dict(data, source=str(path))
+    keys = {key for key, _ in items}
+    label = ""
+    if "network" in keys and "name" not in keys and scenario.network != file_network:
+        label = f"{scenario.name}-{network_tag(scenario.network)}"  # the network that ran, not the file's
+    return dataclasses.replace(scenario, source=str(path), label=label)
 
 
-def read_yaml_mapping(path: Path, what: str, expected: str) -> dict:
-    """Parse a YAML file whose top level must be a mapping; every failure is one ScenarioError line."""
-    if not path.is_file():
-        raise ScenarioError(f"{path}: {what} file not found")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
-        problem = getattr(exc, "problem", None) or "invalid YAML"
-        raise ScenarioError(f"{path}: malformed YAML{where}: {problem}") from None
-    except UnicodeDecodeError:
-        raise ScenarioError(f"{path}: not a text file") from None
-    if not isinstance(data, dict):
-        raise ScenarioError(f"{path}: expected a mapping of {expected}")
-    return data
+def network_tag(network: str) -> str:
+    """A short folder-safe name of a network reference: sumo:grid6 -> grid6, nets/a.net.xml -> a."""
+    name = network.removeprefix("sumo:").rstrip("/\\").replace("\\", "/").rsplit("/", 1)[-1]
+    for suffix in (".gz", ".xml", ".net"):
+        name = name.removesuffix(suffix)
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._-")[:60] or "network"
 
 
 def scenario_from_dict(data: dict, source: str = "<dict>") -> Scenario:
@@ -528,11 +564,13 @@ def scenario_from_dict(data: dict, source: str = "<dict>") -> Scenario:
 def parse_override(text: str) -> tuple[str, Any]:
     key, sep, raw = text.partition("=")
     if not sep or not key.strip():
-        raise ScenarioError(f"--set {text!r}: expected KEY=VALUE, e.g. --set target.speed_factor=0.5")
+        raise ScenarioError(f"--set {brief(text)}: expected KEY=VALUE, e.g. --set target.speed_factor=0.5")
+    from .yamlio import MalformedYaml
+
     try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
-    except yaml.YAMLError:
-        value = raw
+        value = _yaml_loads(raw, f"--set {brief(key.strip(), 60)}") if raw.strip() else ""
+    except MalformedYaml:
+        value = raw  # not YAML: the text itself (e.g. a path with a colon)
     return key.strip(), value
 
 
@@ -658,11 +696,117 @@ def _convert(tp, value, path: str):
     raise TypeError(f"unsupported config type {tp}")
 
 
+# ---------------------------------------------------------------------------------------------- ranges
+
+@dataclass(frozen=True)
+class Range:
+    """A closed or half-open interval written as in mathematics: "[0, 2]", "(0, 30]", "[1, 179)"."""
+
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+
+    @classmethod
+    def parse(cls, text: str) -> "Range":
+        m = re.fullmatch(r"\s*([\[(])\s*([^,]+),\s*([^\])]+)\s*([\])])\s*", text)
+        if not m:
+            raise ValueError(f"not a range: {text!r}")
+        return cls(float(m.group(2)), float(m.group(3)), m.group(1) == "(", m.group(4) == ")")
+
+    def __contains__(self, x) -> bool:
+        above = x > self.lo if self.lo_open else x >= self.lo
+        below = x < self.hi if self.hi_open else x <= self.hi
+        return bool(above and below)
+
+    def __str__(self) -> str:
+        def num(x: float) -> str:
+            return str(int(x)) if x == int(x) else f"{x:g}"
+
+        return f"{'(' if self.lo_open else '['}{num(self.lo)}, {num(self.hi)}{')' if self.hi_open else ']'}"
+
+
+MAX_STEPS = 200_000  # steps per episode (3600 s at 0.02 s): the per-step log stays well under 1 GB
+
+# The accepted range of every numeric config field, by config class name. They keep a machine alive
+# (a 10^9 vehicles/h flow, a 10^5-step MPC horizon and a 10^6-px camera do not) and keep values
+# physical; docs/scenarios.md lists them (tests/test_scenario.py checks that the two agree and that
+# every numeric field has one). A plug-in's own section may instead give
+# `field(default=..., metadata={"range": "[0, 1]"})`.
+FIELD_RANGES: dict[str, dict[str, str]] = {
+    "Scenario": {"seed": "[0, 2147483647]", "duration_s": "(0, 14400]", "step_s": "[0.001, 1]"},
+    "TargetConfig": {"speed_factor": "(0, 2]", "length_m": "[1, 20]", "width_m": "[0.5, 5]",
+                     "max_accel_mps2": "(0, 20]", "max_decel_mps2": "(0, 30]", "min_route_m": "(0, 100000]",
+                     "route_candidates": "[1, 100]"},
+    "BrakeEvent": {"at_s": "[0, 14400]", "decel_mps2": "(0, 30]", "hold_s": "[0, 3600]"},
+    "TrafficConfig": {"vehicles_per_hour": "[0, 10000]", "speed_factor": "(0, 2]"},
+    "EgoConfig": {"initial_gap_m": "(0, 200]", "width_m": "[0.5, 5]"},
+    "PaperModelParams": {"length_m": "[0.5, 20]", "accel_per_throttle_mps2": "(0, 50]", "steer_gain_rad": "(0, 20]",
+                         "drag_per_s": "[0, 100]", "mass_kg": "[100, 100000]"},
+    "BicycleParams": {"length_m": "[0.5, 20]", "wheelbase_m": "[0.3, 20]", "max_accel_mps2": "(0, 20]",
+                      "max_brake_mps2": "(0, 30]", "max_steer_rad": "(0, 1.5]", "max_steer_rate_radps": "(0, 20]",
+                      "drag_per_s": "[0, 10]", "mass_kg": "[100, 100000]"},
+    "PerturbationConfig": {"level": "[0, 5]", "period_frames": "[1, 100000]", "duration_frames": "[0, 100000]",
+                           "start_frame": "[0, 100000]"},
+    "MetricsConfig": {"lost_distance_m": "(0, 1000]", "lost_ego_speed_mps": "[0, 50]",
+                      "lost_target_speed_mps": "[0, 50]", "max_lost_frames": "[1, 1000000]"},
+    "OutputConfig": {"dataset_every_frames": "[1, 100000]"},
+    "MPCConfig": {"trail_spacing_m": "(0, 10]", "trail_lateral_weight": "[0, 1000000]",
+                  "relinearise_yaw_rad": "[0, 10]", "horizon_steps": "[1, 100]", "dt_s": "[0.01, 1]",
+                  "safe_distance_gain_per_mps": "[0, 10]", "heading_blend": "[0, 10]",
+                  "safe_distance_length_m": "[0, 50]", "position_weight": "[0, 1000000]",
+                  "range_weight": "[0, 1000000]", "yaw_weight": "[0, 1000000]", "clearance_m": "[0, 50]",
+                  "target_brake_mps2": "[0, 30]", "clearance_weight": "[0, 1000000]",
+                  "velocity_weight": "[0, 1000000]", "steer_rate_weight": "[0, 1000000]",
+                  "throttle_rate_weight": "[0, 1000000]", "max_steer_rate_per_s": "(0, 100]",
+                  "sqp_iterations": "[1, 20]", "cold_start_sqp_iterations": "[1, 50]",
+                  "trust_region_yaw_rad": "[0, 10]", "fallback_brake_fraction": "[0, 1]"},
+    "CameraConfig": {"width_px": "[8, 4096]", "height_px": "[8, 4096]", "fov_deg": "[1, 179)",
+                     "mount_height_m": "[0, 20]", "mount_forward_m": "[-20, 20]", "log_every_frames": "[0, 100000]",
+                     "pitch_deg": "[-60, 60]", "stereo_baseline_m": "(0, 10]", "rig_lateral_m": "(0, 10]",
+                     "policy_width_px": "[8, 1024]", "policy_height_px": "[8, 1024]",
+                     "policy_crop_width_px": "[0, 4096]", "policy_crop_height_px": "[0, 4096]",
+                     "draw_distance_m": "[10, 5000]", "detail_distance_m": "[0, 5000]"},
+    "LidarConfig": {"channels": "[1, 256]", "upper_fov_deg": "[-90, 90]", "lower_fov_deg": "[-90, 90]",
+                    "azimuth_steps": "[1, 8192]", "range_m": "(0, 500]", "min_range_m": "[0, 100]",
+                    "rate_hz": "(0, 100]", "mount_height_m": "[0, 20]", "mount_forward_m": "[-20, 20]",
+                    "range_noise_m": "[0, 10]", "dropout": "[0, 1]", "vehicle_radius_m": "(0, 1000]"},
+    "DetectorConfig": {"ground_clearance_m": "[0, 5]", "ceiling_margin_m": "[0, 5]", "max_point_height_m": "(0, 20]", "ground_inlier_m": "(0, 5]",
+                       "cell_m": "[0.01, 5]", "cluster_radius_m": "(0, 10]", "min_points": "[1, 100000]",
+                       "min_top_m": "[0, 10]", "max_top_m": "(0, 20]", "min_extent_m": "[0, 20]",
+                       "body_band_m": "[0, 10]", "min_body_extent_m": "[0, 20]", "max_length_m": "(0, 50]",
+                       "max_width_m": "(0, 20]", "prior_length_m": "(0, 50]", "prior_width_m": "(0, 20]",
+                       "closeness_floor_m": "[0, 10]", "max_distance_m": "(0, 500]", "min_forward_m": "[-100, 100]",
+                       "gate_m": "(0, 100]", "coast_frames": "[0, 10000]", "position_noise_m": "[0, 100]",
+                       "accel_noise_mps2": "[0, 100]", "yaw_gain": "[0, 1]", "yaw_rate_gain": "[0, 1]"},
+}
+
+
+def field_range(cls, name: str):
+    """The declared Range of a config field (None if it has none)."""
+    for f in dataclasses.fields(cls):
+        if f.name == name and "range" in f.metadata:
+            return Range.parse(f.metadata["range"])
+    text = FIELD_RANGES.get(cls.__name__, {}).get(name)
+    return Range.parse(text) if text else None
+
+
+def check_range(cls, name: str, value, path: str) -> None:
+    """FieldError (exit 2) if a numeric value, or a number in a list, lies outside the field's range."""
+    rng = field_range(cls, name)
+    if rng is None:
+        return
+    values = value if isinstance(value, tuple) else (value,)
+    for v in values:
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and v not in rng:
+            raise FieldError(path, f"must be in {rng}, got {brief(v)}")
+
+
 def _convert_checked(tp, value, path: str):
     try:
         return _convert(tp, value, path)
     except _Mismatch:
-        raise FieldError(path, f"expected {_type_name(tp)}, got {value!r}") from None
+        raise FieldError(path, f"expected {_type_name(tp)}, got {brief(value)}") from None
 
 
 def _build(cls, data: dict, prefix: str):
@@ -674,15 +818,18 @@ def _build(cls, data: dict, prefix: str):
                 raise
             raise FieldError(f"{prefix}{exc.field}", exc.detail) from None
     hints = typing.get_type_hints(cls)
-    fields = {f.name: f for f in dataclasses.fields(cls) if f.init and f.name != "source"}  # source: set by the loader
+    # source and label: set by the loader, never by the file
+    fields = {f.name: f for f in dataclasses.fields(cls) if f.init and f.name not in ("source", "label")}
     kwargs = {}
     for key, value in data.items():
         dotted = f"{prefix}{key}"
         if key not in fields:
-            close = difflib.get_close_matches(str(key), list(fields), n=1, cutoff=0.5)
+            dotted = f"{prefix}{brief_key(key)}"
+            close = difflib.get_close_matches(str(key)[:100], list(fields), n=1, cutoff=0.5)
             hint = f"; did you mean '{prefix}{close[0]}'?" if close else f"; valid keys: {', '.join(fields)}"
             raise FieldError(dotted, f"unknown key{hint}")
         kwargs[key] = _convert_checked(hints[key], value, dotted)
+        check_range(cls, key, kwargs[key], dotted)
     missing = [name for name, f in fields.items() if name not in kwargs
                and f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
     if missing:

@@ -19,7 +19,7 @@ import numpy as np
 from .ego import EgoState
 from .errors import RouteError, SumoError
 from .geometry import sumo_angle_to_yaw, yaw_to_sumo_angle
-from .networks import largest_component
+from .networks import RouteGraph, route_graph
 from .scenario import Scenario
 from .world import VehicleState, WorldSnapshot
 
@@ -27,9 +27,11 @@ TARGET_ID = "target"
 EGO_ID = "ego"
 TARGET_COLOR = (220, 30, 30)
 EGO_COLOR = (40, 90, 220)
-# A random route is extended when the target has this many edges left, so it never arrives.
+# A random route is extended when the target has this many edges left, so it never arrives (where
+# the network goes on: one-way networks end at their border).
 EXTEND_WHEN_EDGES_LEFT = 3
-MIN_RANDOM_LEG_M = 300.0
+# Random destinations tried per leg (route_preference "none": for the first leg long enough).
+_DESTINATION_TRIES = 30
 FORCE_GREEN_WITHIN_M = 60.0
 FORCE_GREEN_HOLD_S = 5.0
 
@@ -62,14 +64,14 @@ class Traffic:
     """Owns the SUMO simulation: start, step, mirror the ego, read the world, close (idempotent)."""
 
     def __init__(self, scenario: Scenario, net_path: Path, log_path: Path,
-                 random_edges: Optional[frozenset[str]] = None):
-        """`random_edges`: where random routes may go (default: the network's largest strongly
-        connected part, computed here; the loop passes the road map's, parsed once already)."""
+                 route_graph: Optional[RouteGraph] = None):
+        """`route_graph`: where random routes may go and what they pass (default: computed here from
+        the file; the episode passes the road map's, parsed once already)."""
         self.scenario = scenario
         self.net_path = Path(net_path)
         self.log_path = Path(log_path)
         self.rng = np.random.default_rng([scenario.seed, 1])
-        self._random_edges = random_edges
+        self._graph = route_graph
         self._ts = None
         self._route: list[str] = []
         self._random_route = scenario.target.route == "random"
@@ -175,10 +177,13 @@ class Traffic:
         if not self._passenger_edges:
             raise RouteError(f"{self.net_path}: network has no edge that passenger cars may use")
         # Random routes stay in the largest strongly connected part, so that they can always go on
-        # (real OSM networks have one-way stubs and islands).
-        core = self._random_edges if self._random_edges is not None else largest_component(self.net_path)
-        if core:
-            self._passenger_edges = [e for e in self._passenger_edges if e in core]
+        # (real OSM networks have one-way stubs and islands); where that part holds no cycle (one-way
+        # networks) they use every drivable edge and end at the border.
+        if self._graph is None:
+            self._graph = route_graph(self.net_path)
+        if self._graph.random_edges:
+            self._passenger_edges = [e for e in self._passenger_edges if e in self._graph.random_edges]
+        self._roundabout_exits = [e for e in self._passenger_edges if e in self._graph.roundabout_exits]
         self._tls_ids = tuple(sorted(ts.trafficlight.getIDList()))
 
         t = s.target
@@ -262,29 +267,69 @@ class Traffic:
         if not candidates:
             raise RouteError(f"{self.net_path.name}: no edge is long enough ({start_edge_min_m:.0f} m) to start the ego and target")
         order = self.rng.permutation(len(candidates))
+        fallback: list[str] = []
+        routes: list[list[str]] = []
+        wanted = 1 if t.route_preference == "none" else t.route_candidates
         for idx in order[:50]:
             start = candidates[idx]
             leg = self._random_leg(start)
-            if leg:
-                return [start] + leg
-        raise RouteError(f"{self.net_path.name}: found no drivable route of {MIN_RANDOM_LEG_M:.0f} m for the target")
+            if leg and (self._graph.cyclic or self._leg_length(leg) >= t.min_route_m):
+                routes.append([start] + leg)
+                if len(routes) >= wanted:
+                    break
+            elif leg and self._leg_length(leg) > self._leg_length(fallback[1:]):
+                fallback = [start] + leg  # where routes end at the border: the longest found
+        if routes:  # the start counts too: a route that starts next to a roundabout scores higher
+            return max(routes, key=self._leg_score) if len(routes) > 1 else routes[0]
+        if fallback:
+            return fallback
+        raise RouteError(f"{self.net_path.name}: found no drivable route for the target from "
+                         f"{min(50, len(candidates))} start edges")
+
+    def _leg_length(self, edges) -> float:
+        return float(sum(self._edge_length.get(e, 0.0) for e in edges))
 
     def _random_leg(self, from_edge: str) -> list[str]:
-        """Edges after from_edge toward a random destination at least MIN_RANDOM_LEG_M away."""
+        """Edges after from_edge toward a random destination at least target.min_route_m away: with
+        route_preference "none" the first such, otherwise the best of target.route_candidates by
+        roundabouts entered, then intersections per km (see TargetConfig). Shorter only where no
+        destination is that far (the longest found)."""
+        t = self.scenario.target
         edges = self._passenger_edges
+        # Every other destination is drawn among the edges leaving roundabouts, so that some
+        # candidates pass through one even where few random destinations lie beyond a ring.
+        exits = self._roundabout_exits if t.route_preference == "roundabouts" else []
         best: list[str] = []
-        for _ in range(30):
-            dest = edges[int(self.rng.integers(len(edges)))]
+        legs: list[list[str]] = []
+        wanted = 1 if t.route_preference == "none" else t.route_candidates
+        for attempt in range(_DESTINATION_TRIES * wanted):
+            pool = exits if exits and attempt % 2 == 0 else edges
+            dest = pool[int(self.rng.integers(len(pool)))]
             if dest == from_edge:
                 continue
             r = self._find_route(from_edge, dest)
             if r is None:
                 continue
-            if r.length >= MIN_RANDOM_LEG_M:
-                return list(r.edges[1:])
-            if len(r.edges) > len(best) + 1:
+            if r.length >= t.min_route_m:
+                legs.append(list(r.edges[1:]))
+                if len(legs) >= wanted:
+                    break
+            elif len(r.edges) > len(best) + 1:
                 best = list(r.edges[1:])
-        return best
+        if not legs:
+            return best
+        if t.route_preference == "none":
+            return legs[0]
+        return max(legs, key=lambda leg: self._leg_score([from_edge] + leg))  # first of equals: deterministic
+
+    def _leg_score(self, edges: list[str]) -> tuple:
+        """Higher is preferred: roundabouts entered, then intersections crossed, per km (rounded, so
+        that float noise breaks no ties). `edges` starts with the edge the leg leaves from."""
+        km = max(self._leg_length(edges), 1.0) / 1000.0
+        junctions = round(self._graph.junctions_crossed(edges) / km, 6)
+        if self.scenario.target.route_preference == "roundabouts":
+            return (round(self._graph.roundabouts_entered(edges) / km, 6), junctions)
+        return (junctions,)
 
     def _plan_background_traffic(self) -> None:
         s = self.scenario
@@ -445,6 +490,17 @@ class Traffic:
             height_m=ts.vehicle.getHeight(vid), role=role, accel_mps2=ts.vehicle.getAcceleration(vid),
             lane_id=ts.vehicle.getLaneID(vid), color=self._colors.get(vid, (160, 160, 160)),
             braking=bool(ts.vehicle.getSignals(vid) & 8))
+
+    def target_route_ahead(self) -> tuple[str, ...]:
+        """The target's remaining route edges, its current edge first; () once it is gone."""
+        ts = self._ts
+        if ts is None:
+            return ()
+        try:
+            route, index = ts.vehicle.getRoute(TARGET_ID), ts.vehicle.getRouteIndex(TARGET_ID)
+        except ts.TraCIException:
+            return ()
+        return tuple(route[max(0, index):])
 
     def target_state(self) -> Optional[VehicleState]:
         if self.status.state != "running":

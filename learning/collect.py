@@ -8,12 +8,16 @@ atomically) that lists the shards.
 
 A shard holds, per recorded control step (every `output.dataset_every_frames` frames):
 - `main_png`: the main camera's full 1200×352 RGB frame, PNG (lossless);
-- `depth_png`: its metric z-depth as 16-bit PNG in centimetres (0 = no hit), ground truth;
+- `depth_png`: its metric z-depth as 16-bit PNG in centimetres (0 = no hit): ground truth, or SGBM
+  stereo on the main/stereo_right pair with `output.dataset_depth_source: sgbm` (`--depth-source sgbm`;
+  0 = no match), the ground truth then kept beside as `depth_gt_png`;
 - `stereo_right_png`: the stereo right camera's RGB frame, PNG;
 - `rig_left` / `rig_right`: the three-camera rig's ±rig_lateral_m side views as 128×128 policy crops;
 - `world_json`: the full world snapshot (every vehicle's pose, size, colour; lights), JSON;
 - `speeds` (v_target, v_ego), `pose` = T_ref^ego (x, y, yaw of the target in the ego frame),
   `control` = the expert's (throttle, steer), `applied` = the driver's, `frame`, `ego` (world x, y, yaw).
+  With `perception.type: lidar` (`--label-source lidar`) the expert MPC drives on the LiDAR detector's
+  track and `pose` is that track's estimate; frames where it had none are not recorded.
 PNG streams are stored as one uint8 buffer plus offsets (`<name>` and `<name>_offsets`).
 """
 
@@ -50,6 +54,13 @@ class DatasetRecorder:
         cam = scenario.sensors.camera
         self.crop = cam.policy_crop_px
         self.policy_size = (cam.policy_width_px, cam.policy_height_px)
+        self.depth_source = scenario.output.dataset_depth_source
+        if self.depth_source == "sgbm":
+            self.streams["depth_gt_png"] = []
+            from cosim.render.camera import camera_rig
+
+            self.fx, self.baseline = camera_rig(cam)["main"].intrinsics.fx, cam.stereo_baseline_m
+        self.label_source = "lidar" if scenario.perception.type == "lidar" else "world"
 
     def __call__(self, world: WorldSnapshot, data) -> None:
         import cv2
@@ -64,8 +75,12 @@ class DatasetRecorder:
         self.frames.append(world.frame)
         self.streams["main_png"].append(_png(cv2, data["main"][..., ::-1]))
         depth = data["main_depth"]
-        cm = np.where(np.isfinite(depth), np.clip(np.round(depth * 100.0), 0, 65535), 0).astype(np.uint16)
-        self.streams["depth_png"].append(_png(cv2, cm))
+        if self.depth_source == "sgbm":
+            from cosim.render.stereo import sgbm_depth
+
+            self.streams["depth_gt_png"].append(_png(cv2, _depth_cm(depth)))
+            depth = sgbm_depth(data["main"], data["stereo_right"], self.fx, self.baseline)
+        self.streams["depth_png"].append(_png(cv2, _depth_cm(depth)))
         self.streams["stereo_right_png"].append(_png(cv2, data["stereo_right"][..., ::-1]))
         for view, key in (("left", "rig_left"), ("right", "rig_right")):
             self.rig[key].append(crop_resize(data[view], *self.crop, size_px=self.policy_size) if view in data
@@ -77,6 +92,9 @@ class DatasetRecorder:
         frames = np.asarray(self.frames, dtype=np.int32)
         row_of = {int(f): i for i, f in enumerate(np.asarray(log["frame"]))}
         keep = [k for k, f in enumerate(frames) if int(f) in row_of]  # the last hooked frame may be unlogged
+        if self.label_source == "lidar":  # frames without a LiDAR estimate have no pose label
+            est = np.asarray(log["lidar_est_x"], float)
+            keep = [k for k in keep if np.isfinite(est[row_of[int(frames[k])]])]
         rows = np.array([row_of[int(frames[k])] for k in keep], dtype=np.int64)
         out: dict[str, np.ndarray] = {"frame": frames[keep]}
         for key, blobs in self.streams.items():
@@ -86,9 +104,14 @@ class DatasetRecorder:
         world_blobs = [self.worlds[k].encode() for k in keep]
         out["world_json"], out["world_json_offsets"] = _pack(world_blobs)
         ex, ey, eyaw = (np.asarray(log[k], float)[rows] for k in ("ego_x", "ego_y", "ego_yaw"))
-        tx, ty, tyaw = (np.asarray(log[k], float)[rows] for k in ("target_x", "target_y", "target_yaw"))
+        pose_keys = (("lidar_est_x", "lidar_est_y", "lidar_est_yaw") if self.label_source == "lidar"
+                     else ("target_x", "target_y", "target_yaw"))
+        tx, ty, tyaw = (np.asarray(log[k], float)[rows] for k in pose_keys)
         out["pose"] = np.stack(target_in_ego(ex, ey, eyaw, tx, ty, tyaw), axis=1).astype(np.float32)
         out["ego"] = np.stack([ex, ey, eyaw], axis=1)
+        if self.label_source == "lidar":
+            out["pose_gt"] = np.stack(target_in_ego(ex, ey, eyaw, *(np.asarray(log[k], float)[rows] for k in (
+                "target_x", "target_y", "target_yaw"))), axis=1).astype(np.float32)  # for evaluation only
         out["speeds"] = np.stack([np.asarray(log["target_v"], float)[rows],
                                   np.asarray(log["ego_v"], float)[rows]], axis=1).astype(np.float32)
         out["control"] = np.stack([np.asarray(log["label_throttle"], float)[rows],
@@ -110,6 +133,11 @@ def _png(cv2, image: np.ndarray) -> bytes:
     if not ok:
         raise RuntimeError("PNG encoding failed")
     return buf.tobytes()
+
+
+def _depth_cm(depth: np.ndarray) -> np.ndarray:
+    """Metric z-depth as uint16 centimetres, 0 where not finite (sky, or no stereo match)."""
+    return np.where(np.isfinite(depth), np.clip(np.round(depth * 100.0), 0, 65535), 0).astype(np.uint16)
 
 
 def _pack(blobs: list[bytes]) -> tuple[np.ndarray, np.ndarray]:
@@ -162,25 +190,42 @@ def read_frames(shard: dict, i: int) -> dict:
     cm = cv2.imdecode(np.frombuffer(unpack(shard["depth_png"], shard["depth_png_offsets"], i), np.uint8),
                       cv2.IMREAD_UNCHANGED)
     depth = np.where(cm > 0, cm.astype(np.float32) / 100.0, np.float32(np.inf))
+    extra = {}
+    if "depth_gt_png" in shard:
+        gt = cv2.imdecode(np.frombuffer(unpack(shard["depth_gt_png"], shard["depth_gt_png_offsets"], i), np.uint8),
+                          cv2.IMREAD_UNCHANGED)
+        extra["depth_gt"] = np.where(gt > 0, gt.astype(np.float32) / 100.0, np.float32(np.inf))
     right = cv2.imdecode(np.frombuffer(unpack(shard["stereo_right_png"], shard["stereo_right_png_offsets"], i),
                                        np.uint8), cv2.IMREAD_COLOR)[..., ::-1]
     world = world_from_dict(json.loads(unpack(shard["world_json"], shard["world_json_offsets"], i)))
     return {"main": np.ascontiguousarray(main), "depth": depth, "stereo_right": np.ascontiguousarray(right),
-            "world": world}
+            "world": world, **extra}
 
 
 # ------------------------------------------------------------------------------------------ collect
 
-def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = None):
-    """The scenario as collection runs it: cameras on, dataset recording, an MPC expert if needed."""
+def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = None,
+                     label_source: Optional[str] = None, depth_source: Optional[str] = None):
+    """The scenario as collection runs it: cameras on, dataset recording, an MPC expert if needed.
+
+    label_source 'lidar': the MPC sees the LiDAR detector's target (perception.type lidar, the LiDAR
+    on); 'ground_truth': SUMO's; None: as the scenario says. depth_source: 'ground_truth' | 'sgbm'
+    (None: the scenario's output.dataset_depth_source)."""
     views = COLLECT_VIEWS + (("policy",) if driver else ())  # a learned driver sees the main crop, as trained
     cam = replace(scenario.sensors.camera, enabled=True, views=views, policy_from_main=bool(driver))
-    s = replace(scenario, sensors=scenario.sensors.with_section("camera", cam),
+    sensors = scenario.sensors.with_section("camera", cam)
+    if label_source == "lidar":
+        sensors = sensors.with_section("lidar", replace(scenario.sensors.lidar, enabled=True))
+    s = replace(scenario, sensors=sensors,
                 output=replace(scenario.output, dataset=True, dataset_every_frames=every_frames, video=False,
-                               plot=False))
+                               plot=False, dataset_depth_source=depth_source or scenario.output.dataset_depth_source))
     from cosim.scenario import scenario_from_dict
 
     data = s.to_dict()
+    if label_source == "lidar":
+        data["perception"] = {"type": "lidar", "lidar": s.perception.to_dict().get("lidar", {})}
+    elif label_source == "ground_truth":
+        data["perception"] = {"type": "ground_truth"}
     if driver:
         from .policy import resolve_policy_checkpoints
 
@@ -193,7 +238,8 @@ def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = No
 
 
 def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver: Optional[str] = None,
-            backend: str = "local", ray_address: Optional[str] = None, progress: bool = True) -> dict:
+            backend: str = "local", ray_address: Optional[str] = None, progress: bool = True,
+            label_source: Optional[str] = None, depth_source: Optional[str] = None) -> dict:
     """Run the suite's episodes as collection episodes; write DATA/manifest.json. Resumable."""
     from cosim import __version__
     from cosim.batch.driver import run_suite
@@ -206,11 +252,12 @@ def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver
     suite = load_suite(suite_path)
     specs = []
     for spec in suite.episodes:
-        s = collect_scenario(spec.scenario, every_frames, driver)
+        s = collect_scenario(spec.scenario, every_frames, driver, label_source, depth_source)
         specs.append(replace(spec, scenario=s, config_hash=config_hash(s)))
     suite = replace(suite, episodes=tuple(specs))
     out = Path(out_dir)
-    result = run_suite(suite, out, workers=workers, backend=backend, ray_address=ray_address, progress=progress)
+    result = run_suite(suite, out, workers=workers, backend=backend, ray_address=ray_address, progress=progress,
+                       kind="collect")  # the folder policy of cosim.outputs: a dataset folder, resumable
     manifest = Manifest(kind="cosim-collected")
     label_source = "mpc(" + ("ground_truth" if suite.episodes[0].scenario.perception.type == "ground_truth"
                              else suite.episodes[0].scenario.perception.type) + ")"
@@ -230,7 +277,8 @@ def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver
         manifest.add_episode(i, s.name, s.network, s.seed, n, episode_id=spec.episode_id,
                              driver=s.controller.type, perturbation_level=s.perturbation.level)
     manifest.extra.update(
-        suite=str(suite_path), code_version=__version__, label_source=label_source, depth_source="ground_truth",
+        suite=str(suite_path), code_version=__version__, label_source=label_source,
+        depth_source=suite.episodes[0].scenario.output.dataset_depth_source,
         driver=driver or "mpc", every_frames=every_frames, camera=_camera_dict(suite.episodes[0].scenario),
         bytes_per_frame=round(total_bytes / max(1, manifest.n)), failed_episodes=result.n_failed,
         command=" ".join(sys.argv) if sys.argv and sys.argv[0].endswith("cosim") else "")

@@ -36,10 +36,12 @@ def _camera_from(camera_dict: dict):
 
 
 def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: int = 0,
-                    progress: bool = True, workers: int = 1) -> dict:
+                    progress: bool = True, workers: int = 1, depth_source: str = "stored") -> dict:
     """Write AUG/shards/ep-XXXXX-<settings>.npz (learning.dataset's augmented format) and AUG/manifest.json.
 
-    One shard per collected episode, `workers` processes in parallel; finished shards are kept."""
+    One shard per collected episode, `workers` processes in parallel; finished shards are kept.
+    depth_source (the warp's depth): 'stored' (the collected depth_png), 'sgbm' (SGBM on the stored
+    stereo pair), 'ground_truth' (the renderer's, also when the collection stored SGBM beside it)."""
     from .augment import AugmentConfig
     from .dataset import Manifest, manifest_sha256, read_manifest, write_manifest
 
@@ -52,9 +54,18 @@ def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: 
     if source.kind != "cosim-collected":
         raise UserError(f"{data_dir}: not a collected dataset (manifest kind {source.kind!r}); run cosim collect")
     cfg = config or AugmentConfig()
+    stored = source.extra.get("depth_source", "ground_truth")
+    if depth_source not in ("stored", "sgbm", "ground_truth"):
+        raise UserError(f"--depth-source: expected stored, sgbm or ground_truth, got {depth_source!r}")
+    effective = stored if depth_source == "stored" else depth_source
     settings = {"method": method, "seed": seed, "augment": dataclasses.asdict(cfg),
                 "source_manifest_sha256": manifest_sha256(data_dir)}
+    if effective != stored:  # the default keeps the keys (and so the finished shards) of earlier runs
+        settings["depth_source"] = effective
     key = hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:12]
+    from cosim.outputs import open_folder
+
+    open_folder(out_dir, "augment")  # new, empty or an earlier augment output (cosim.outputs)
     (out_dir / "shards").mkdir(parents=True, exist_ok=True)
     by_id = {int(e["id"]): e for e in source.episodes}
     jobs = []
@@ -62,7 +73,7 @@ def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: 
         ep_id = int(shard_info["episodes"][0])
         target = out_dir / "shards" / f"ep-{ep_id:05d}-{key}.npz"
         jobs.append((str(data_dir / shard_info["path"]), str(target), by_id[ep_id], ep_id, method, cfg, seed,
-                     source.extra.get("camera") or {}))
+                     source.extra.get("camera") or {}, "stored" if effective == stored else effective))
     todo = [j for j in jobs if not Path(j[1]).is_file()]
     t0 = time.monotonic()
     views_done = 0
@@ -91,7 +102,7 @@ def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: 
             n = int(np.load(zf.open("frame.npy")).shape[0])
         manifest.add_shard(str(Path(target).relative_to(out_dir)), n, [ep_id])
         manifest.add_episode(ep_id, ep["scenario"], ep["network"], int(ep["seed"]), int(ep["frames"]))
-    manifest.extra.update(settings, depth_source=source.extra.get("depth_source", "ground_truth"),
+    manifest.extra.update(settings, depth_source=effective,
                           label_source=source.extra.get("label_source", ""), source=str(data_dir.resolve()))
     write_manifest(out_dir, manifest)
     wall = time.monotonic() - t0
@@ -104,7 +115,7 @@ def _augment_shard_star(job):
 
 
 def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: str, cfg, seed: int,
-                   camera_dict: dict) -> int:
+                   camera_dict: dict, depth_source: str = "stored") -> int:
     """Augment one collected episode into one shard (written atomically); returns its view count."""
     from cosim.render.camera import camera_rig, crop_resize
 
@@ -133,6 +144,8 @@ def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: 
             else:
                 offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
             f = read_frames(shard, i)
+            if method == "warp" and depth_source != "stored":
+                f["depth"] = _depth_of(f, depth_source, main.intrinsics.fx, camera.stereo_baseline_m, source_path)
             if method == "three_camera":
                 views = np.stack([shard["rig_left"][i], shard["rig_right"][i],
                                   crop_resize(f["main"], *crop, size_px=size)])
@@ -158,6 +171,17 @@ def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: 
                 control=np.concatenate(controls).astype(np.float32), episode=np.full(n, ep_id, np.int32),
                 frame=np.concatenate(frames), identity=np.concatenate(identity))
     return n
+
+
+def _depth_of(frame: dict, source: str, fx_px: float, baseline_m: float, shard_path: str):
+    """The warp's depth when it is not the stored one: SGBM of the stored pair, or the stored GT."""
+    if source == "sgbm":
+        from cosim.render.stereo import sgbm_depth
+
+        return sgbm_depth(frame["main"], frame["stereo_right"], fx_px, baseline_m)
+    if "depth_gt" in frame:
+        return frame["depth_gt"]
+    raise UserError(f"{shard_path}: --depth-source ground_truth, but this dataset stored SGBM depth only")
 
 
 def eval_augment(data_dir, frames: int = 6, seed: int = 0, figure: Optional[str] = None, episode: int = 0) -> dict:

@@ -78,11 +78,11 @@ PRESETS: dict[str, Preset] = {
     "small": Preset(
         name="small", train_networks=("roundabout", "town", "sumo:A10KW"), train_seeds=(10, 11),
         collect_duration_s=60.0, every_frames=2, step_s=0.1, views_fast=8, views_slow=8, lateral_step_m=0.5,
-        backbone="compact", pose_samples=36_000, pose_min_epochs=2, pose_batch=128, control_epochs=60,
+        backbone="compact", pose_samples=30_000, pose_min_epochs=2, pose_batch=128, control_epochs=60,
         dagger_rounds=2, dagger_seeds=(20, 21), eval_seeds=(0, 1), unseen_networks=("sumo:DRT", "sumo:bs3d"),
-        eval_duration_s=60.0, levels=(0.0, 0.25, 0.5), unseen_levels=(0.0, 0.5), workers=2,
+        eval_duration_s=50.0, levels=(0.0, 0.25, 0.5), unseen_levels=(0.0, 0.5), workers=2,
         description="3 training networks x 2 seeds x 60 s, 8 views per frame (lateral sweep 0.5 m apart), "
-                    "compact PoseCNN, 36k training images per model; evaluation 60 s on 2 held-out seeds"),
+                    "compact PoseCNN, 30k training images per model; evaluation 50 s on 2 held-out seeds"),
     # The paper's sizes: released view counts, AlexNet-shaped backbone, released schedule.
     "paper": Preset(
         name="paper", train_networks=("roundabout", "roundabout2", "grid", "town", "sumo:A10KW"),
@@ -189,8 +189,10 @@ class Stage:
 
 
 class Reproduction:
-    def __init__(self, preset: Preset, out_dir, progress: bool = True, only: Optional[Sequence[str]] = None):
+    def __init__(self, preset: Preset, out_dir, progress: bool = True, only: Optional[Sequence[str]] = None,
+                 backend: str = "local", ray_address: Optional[str] = None):
         self.p = preset
+        self.backend, self.ray_address = backend, ray_address
         self.out = Path(out_dir).resolve()
         self.progress = progress
         self.have = perception_available()
@@ -235,11 +237,14 @@ class Reproduction:
                 st.append(Stage(f"dagger-{r}", f"DAgger round {r}",
                                 len(p.train_networks) * p.collect_duration_s * 1.3 / max(1, p.workers)
                                 + 30 + self._pose_samples_est() / 400, lambda r=r: self._dagger_round(r)))
-        n_eval = len(self.eval_episodes())
-        st.append(Stage("eval", f"evaluate ({n_eval} episodes)",
-                        n_eval * (4 + p.eval_duration_s / p.step_s / 80) / max(1, p.workers), self._evaluate))
-        st.append(Stage("frames", "first-person frames", 60, self._frames))
-        st.append(Stage("report", "report", 20, self._report))
+        episodes = self.eval_episodes()
+        # Keyed by what they cover: adding a method later (e.g. once perception exists) reruns these,
+        # and the batch underneath reuses every episode already finished.
+        tag = _digest([m.key for m in self.runnable])
+        st.append(Stage(f"eval-{tag}", f"evaluate ({len(episodes)} episodes)",
+                        len(episodes) * (4 + p.eval_duration_s / p.step_s / 80) / max(1, p.workers), self._evaluate))
+        st.append(Stage(f"frames-{tag}", "first-person frames", 60, self._frames))
+        st.append(Stage(f"report-{tag}", "report", 20, self._report))
         return st
 
     def _pose_samples_est(self) -> float:
@@ -268,12 +273,14 @@ class Reproduction:
                 before = json.loads(prev.read_text()).get("preset")
             except (OSError, ValueError):
                 before = None
-            if before != json.loads(json.dumps(self.p.to_dict())):
+            now = json.loads(json.dumps(self.p.to_dict()))
+            if {k: v for k, v in (before or {}).items() if k != "workers"} != \
+                    {k: v for k, v in now.items() if k != "workers"}:  # workers never change a result
                 raise UserError(f"{self.out}: holds a reproduction with another preset "
                                 f"({(before or {}).get('name', '?')}); resume it with that preset or use another --out")
-        elif self.out.exists() and any(self.out.iterdir()):
-            raise UserError(f"{self.out}: exists and is not a cosim reproduction; give an empty or new --out")
-        self.out.mkdir(parents=True, exist_ok=True)
+        from cosim.outputs import open_folder
+
+        open_folder(self.out, "reproduce")  # new, empty or a reproduction: never a folder of the user's
         (self.out / STAGES_DIR).mkdir(exist_ok=True)
         _write_json(self.out / "preset.json", {"preset": self.p.to_dict(), "perception": self.have,
                                                "methods": [m.key for m in self.methods]})
@@ -308,18 +315,12 @@ class Reproduction:
             print(f"cosim reproduce: {text}", file=sys.stderr, flush=True)
 
     # ---- collect
-    def _suite_dict(self, name: str, networks, seeds, duration_s: float, extra: Optional[dict] = None) -> dict:
+    def _suite_dict(self, name: str, networks, seeds, duration_s: float) -> dict:
         return {"name": name, "description": f"cosim reproduce --preset {self.p.name}: {name}",
                 "base": {"name": name, "network": networks[0], "duration_s": duration_s, "step_s": self.p.step_s,
                          "controller": {"type": "mpc"}, "output": {"video": False}},
-                "set": dict(extra or {}), "matrix": {"network": list(networks), "seed": list(seeds)},
+                "matrix": {"network": list(networks), "seed": list(seeds)},
                 "timeout_s": 3600, "recycle_after": 5}
-
-    def _source_settings(self, source: str) -> dict:
-        """Scenario keys that make a collection's labels come from `source`."""
-        if source == "lidar":
-            return {"perception.type": "lidar"}
-        return {}
 
     def _write_suite(self, name: str, data: dict) -> Path:
         import yaml
@@ -335,9 +336,11 @@ class Reproduction:
 
         name = name or f"collect_{source}"
         suite = self._write_suite(name, self._suite_dict(name, self.p.train_networks, seeds or self.p.train_seeds,
-                                                         self.p.collect_duration_s, self._source_settings(source)))
+                                                         self.p.collect_duration_s))
+        # "lidar": the MPC drives on the LiDAR detector's track and its estimate is the label
         res = collect(suite, out or self.data(source), workers=self.p.workers, every_frames=self.p.every_frames,
-                      driver=str(driver) if driver else None, progress=self.progress)
+                      driver=str(driver) if driver else None, backend=self.backend, ray_address=self.ray_address,
+                      progress=self.progress, label_source="lidar" if source == "lidar" else "ground_truth")
         if res["failed"]:
             raise UserError(f"reproduce: {res['failed']} collection episodes failed in {res['out']}; "
                             "see its report.md, then rerun the same command")
@@ -354,7 +357,7 @@ class Reproduction:
         from .pipeline import augment_dataset
 
         source, method, depth = self._augment_sets()[name]
-        kwargs = {"depth_source": depth} if depth != "ground_truth" else {}
+        kwargs = {"depth_source": "sgbm"} if depth == "sgbm" else {}  # SGBM on the recorded stereo pair
         return augment_dataset(self.data(source), self.aug(name), method, self._augment_config(), seed=0,
                                progress=self.progress, workers=self.p.workers, **kwargs)
 
@@ -465,7 +468,8 @@ class Reproduction:
         from cosim.batch.suite import load_suite
 
         suite = load_suite(self._write_suite("eval", self.eval_suite_dict()))
-        res = run_suite(suite, self.out / "eval", workers=self.p.workers, progress=self.progress)
+        res = run_suite(suite, self.out / "eval", workers=self.p.workers, backend=self.backend,
+                        ray_address=self.ray_address, progress=self.progress)
         return {"episodes": res.n_episodes, "failed": res.n_failed, "episodes_wall_s": round(res.episodes_wall_s, 1)}
 
     # ---- frames
@@ -509,6 +513,12 @@ def _milestones(epochs: int) -> tuple[int, ...]:
     return (a, b)
 
 
+def _digest(value) -> str:
+    import hashlib
+
+    return hashlib.sha1(json.dumps(value, sort_keys=True).encode()).hexdigest()[:8]
+
+
 def _n_train_estimate(data: Path, identity_only: bool) -> int:
     from .dataset import read_manifest
 
@@ -520,7 +530,8 @@ def _train_summary(res) -> dict:
     return {"epochs": res.epochs_done, "best_epoch": res.best_epoch, "best_val_loss": res.best_val_loss,
             "n_train": res.n_train, "n_val": res.n_val, "samples_per_s": round(float(res.samples_per_s), 1)
             if res.samples_per_s == res.samples_per_s else None,
-            "val": {k: v for k, v in (res.metrics.get("val") or {}).items() if not isinstance(v, dict)}}
+            "val": {k: res.metrics[k] for k in ("split", "mae_x_m", "mae_y_m", "mae_yaw_deg", "mae_throttle",
+                                                 "mae_steer") if k in res.metrics}}
 
 
 def _write_json(path: Path, data) -> None:
@@ -546,9 +557,16 @@ def _base_scenario_file(out: Path) -> Path:
     return path
 
 
-def reproduce(preset: str, out_dir, progress: bool = True, methods: Optional[Sequence[str]] = None) -> dict:
+def reproduce(preset: str, out_dir, progress: bool = True, methods: Optional[Sequence[str]] = None,
+              workers: Optional[int] = None, backend: str = "local", ray_address: Optional[str] = None) -> dict:
+    """Run (or resume) a reproduction; `workers` overrides the preset's parallel episodes."""
     if preset not in PRESETS:
         raise UserError(f"--preset: expected one of {', '.join(PRESETS)}, got {preset!r}")
+    p = PRESETS[preset]
+    if workers is not None:
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+            raise UserError(f"--workers must be an integer >= 1, got {workers!r}")
+        p = dataclasses.replace(p, workers=workers)
     if methods:
         unknown = [m for m in methods if m not in METHOD_BY_KEY]
         if unknown:
@@ -560,4 +578,4 @@ def reproduce(preset: str, out_dir, progress: bool = True, methods: Optional[Seq
             if m == "dagger":
                 need.add("baseline")
         methods = [m.key for m in METHODS if m.key in need]
-    return Reproduction(PRESETS[preset], out_dir, progress=progress, only=methods).run()
+    return Reproduction(p, out_dir, progress=progress, only=methods, backend=backend, ray_address=ray_address).run()

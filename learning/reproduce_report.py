@@ -268,7 +268,8 @@ def write_reproduce_report(repro) -> dict:
     stage = {p.stem: json.loads(p.read_text()) for p in sorted((out / "stages").glob("*.json"))}
     fig_pert = figure_perturbation(records, figs / "rc_vs_perturbation.png")
     fig_speed = figure_speed_ranges(repro, rows, figs / "speed_ranges.png")
-    fig_frames = figure_frames(repro, stage.get("frames", {}), figs / "first_person.png")
+    frames = next((v for k, v in sorted(stage.items()) if k.startswith("frames-")), {})
+    fig_frames = figure_frames(repro, frames, figs / "first_person.png")
     _write_json(out / "tables.json", {"version": 1, "preset": repro.p.to_dict(), "perception": repro.have,
                                       "records": records, "acceptance": checks})
 
@@ -320,6 +321,8 @@ def write_reproduce_report(repro) -> dict:
                                 "perturbation")):
         if f:
             md += [f"![{cap}](figures/{f.name})", "", f"*{cap}*", ""]
+    md += _training_table(out)
+    md += _offset_table(repro)
     md += ["## Stages (wall time)", "", "| stage | minutes |", "|---|---|"]
     md += [f"| {k} | {v.get('wall_s', 0) / 60:.1f} |" for k, v in stage.items()]
     total = sum(v.get("wall_s", 0) for v in stage.values())
@@ -329,6 +332,111 @@ def write_reproduce_report(repro) -> dict:
     _atomic_text(out / "report.md", text)
     _atomic_text(out / "report.html", _html(text, repro.p.name))
     return {"records": len(records), "episodes": len(rows), "acceptance": checks}
+
+
+OFFSET_BINS_M = (0.0, 0.25, 0.75, 1.25, 1.75, 3.5)  # |lateral offset| bin edges
+
+
+def offset_errors(repro) -> list[dict]:
+    """Each PoseCNN's error on the exact off-trajectory views (`rerender`) of the held-out training
+    episodes, by |lateral offset|: the covariate shift the augmentation is for, measured offline."""
+    import torch
+
+    from .dataset import load_arrays, read_manifest
+    from .train import load_checkpoint
+
+    exact = repro.aug("rerender_gt")
+    models = sorted((repro.out / "models").glob("pose_*/best.pt")) + \
+        sorted((repro.out / "models").glob("dagger_pose_*/best.pt"))
+    if not (exact / "manifest.json").is_file() or not models:
+        return []
+    first = load_checkpoint(models[0], "pose")
+    val = set(first.payload["data"].get("val_episodes") or [])
+    arrays = load_arrays(exact, manifest=read_manifest(exact))
+    keep = np.isin(arrays["episode"], sorted(val))
+    if not keep.any():
+        return []
+    a = {k: v[keep] for k, v in arrays.items()}
+    # the offset of each view: its frame's identity label composed with the inverse of its own label
+    ident = {(int(e), int(f)): p for e, f, p, i in zip(a["episode"], a["frame"], a["pose"], a["identity"]) if i}
+    base = np.array([ident[(int(e), int(f))] for e, f in zip(a["episode"], a["frame"])])
+    lateral = np.abs(_offset_from(base, a["pose"])[:, 1])
+    out = []
+    for path in models:
+        ck = load_checkpoint(path, "pose")
+        if set(ck.payload["data"].get("val_episodes") or []) != val:
+            continue  # another split: its "held-out" episodes would not be held out
+        preds = []
+        with torch.inference_mode():
+            for s in range(0, len(lateral), 256):
+                preds.append(ck.model(torch.from_numpy(a["image"][s:s + 256]),
+                                      torch.from_numpy(a["speeds"][s:s + 256])).numpy())
+        diff = np.concatenate(preds) - a["pose"]
+        diff[:, 2] = np.angle(np.exp(1j * diff[:, 2]))  # wrapped yaw difference
+        err = np.abs(diff)
+        err[:, 2] = np.degrees(err[:, 2])
+        for lo, hi in zip(OFFSET_BINS_M[:-1], OFFSET_BINS_M[1:]):
+            sel = (lateral >= lo) & (lateral < hi) if lo > 0 else lateral < hi
+            if sel.any():
+                out.append({"model": path.parent.name, "lo_m": lo, "hi_m": hi, "n": int(sel.sum()),
+                            "mae_x_m": float(err[sel, 0].mean()), "mae_y_m": float(err[sel, 1].mean()),
+                            "mae_yaw_deg": float(err[sel, 2].mean())})
+    return out
+
+
+def _offset_from(base: np.ndarray, moved: np.ndarray) -> np.ndarray:
+    """T_offset from T_ref^ego (base) and T_ref^ego' (moved): T_offset = T_base . inverse(T_moved)."""
+    yaw = base[:, 2] - moved[:, 2]
+    c, s = np.cos(yaw), np.sin(yaw)
+    x = base[:, 0] - (c * moved[:, 0] - s * moved[:, 1])
+    y = base[:, 1] - (s * moved[:, 0] + c * moved[:, 1])
+    return np.stack([x, y, yaw], axis=1)
+
+
+def _offset_table(repro) -> list[str]:
+    rows = offset_errors(repro)
+    if not rows:
+        return []
+    bins = sorted({(r["lo_m"], r["hi_m"]) for r in rows})
+    head = ["PoseCNN"] + [f"|dy| {'0' if lo == 0 else f'{lo:g}–{hi:g}'} m" for lo, hi in bins]
+    md = ["## PoseCNN error off the trajectory (offline)", "",
+          "Mean absolute error (x m / y m / yaw °) of each PoseCNN on the exact off-trajectory views (rendered again "
+          "at the offset from the recorded world) of the held-out training episodes, by lateral offset. "
+          "This is the covariate shift of the paper, measured without driving.", "",
+          "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for model in dict.fromkeys(r["model"] for r in rows):
+        cells = []
+        for b in bins:
+            r = next((x for x in rows if x["model"] == model and (x["lo_m"], x["hi_m"]) == b), None)
+            cells.append(f"{r['mae_x_m']:.2f} / {r['mae_y_m']:.2f} / {r['mae_yaw_deg']:.1f}" if r else "")
+        md.append("| " + " | ".join([model] + cells) + " |")
+    return md + [""]
+
+
+def _training_table(out: Path) -> list[str]:
+    """Validation errors (whole held-out training episodes) of every trained network, physical units."""
+    rows = []
+    for path in sorted((out / "models").glob("*/metrics.json")) + sorted((out / "dagger").glob("*/models/*/metrics.json")):
+        try:
+            m = json.loads(path.read_text())
+        except (OSError, ValueError):
+            continue
+        on = m.get("on_trajectory") or {}
+        if m.get("kind") == "pose":
+            err = (f"x {m.get('mae_x_m', float('nan')):.3f} m, y {m.get('mae_y_m', float('nan')):.3f} m, "
+                   f"yaw {m.get('mae_yaw_deg', float('nan')):.2f}°")
+            err_on = (f"x {on.get('mae_x_m', float('nan')):.3f} m, y {on.get('mae_y_m', float('nan')):.3f} m, "
+                      f"yaw {on.get('mae_yaw_deg', float('nan')):.2f}°") if on else ""
+        else:
+            err = f"throttle {m.get('mae_throttle', float('nan')):.3f}, steer {m.get('mae_steer', float('nan')):.3f}"
+            err_on = ""
+        rows.append(f"| {path.parent.name} | {m.get('n_train')} | {m.get('epochs_done')} (best {m.get('best_epoch')}) "
+                    f"| {err} | {err_on} |")
+    if not rows:
+        return []
+    return ["## Trained networks (validation MAE on held-out training episodes)", "",
+            "| network | training samples | epochs | MAE, all views | MAE, on-trajectory views |",
+            "|---|---|---|---|---|", *rows, ""]
 
 
 def _html(markdown: str, name: str) -> str:

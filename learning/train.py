@@ -305,10 +305,9 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
     data_sha = manifest_sha256(data_dir)
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"{out_dir}: cannot create the training folder ({exc.strerror})") from None
+    from cosim.outputs import open_folder
+
+    open_folder(out_dir, "train")  # new, empty or an earlier training run (cosim.outputs)
     ckpt_path, best_path = out_dir / CHECKPOINT_NAME, out_dir / BEST_NAME
     resume = _read_payload(ckpt_path) if ckpt_path.exists() else None
     if resume is not None:

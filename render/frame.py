@@ -28,3 +28,25 @@ class Frame:
     @property
     def width_px(self) -> int:
         return int(self.rgb.shape[1])
+
+
+LABEL_FONT_SCALE = 0.42
+LABEL_PAD_PX = 3
+
+
+def draw_label(image: np.ndarray, text: str, origin: tuple[int, int], scale: float = LABEL_FONT_SCALE,
+               colour: tuple[int, int, int] = (255, 255, 255), box: tuple[int, int, int] = (24, 24, 24)) -> np.ndarray:
+    """Write `text` once, in one stroke width, on a filled box (in place; returns `image`).
+
+    `origin` is the text's bottom-left (cv2's baseline origin). An outline drawn as a second, wider
+    pass does not line up with the thin pass (Hershey glyphs advance by their thickness), which is
+    what made the old captions unreadable.
+    """
+    import cv2
+
+    (w, h), baseline = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)
+    x, y = int(origin[0]), int(origin[1])
+    cv2.rectangle(image, (x - LABEL_PAD_PX, y - h - LABEL_PAD_PX), (x + w + LABEL_PAD_PX, y + baseline),
+                  box, thickness=-1)
+    cv2.putText(image, text, (x, y), cv2.FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv2.LINE_AA)
+    return image

@@ -27,10 +27,9 @@ def depth_colormap(depth: np.ndarray, range_m: tuple[float, float] = DEPTH_COLOR
     bgr = cv2.applyColorMap((scaled * 255).astype(np.uint8), cv2.COLORMAP_TURBO)
     bgr[~finite] = 0
     if label and depth.shape[1] >= 240 and depth.shape[0] >= 40:  # the range, written on the image
-        text = f"z-depth {lo:g}-{hi:g} m, black: no hit"
-        cv2.putText(bgr, text, (6, depth.shape[0] - 8), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (0, 0, 0), 3, cv2.LINE_AA)
-        cv2.putText(bgr, text, (6, depth.shape[0] - 8), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (255, 255, 255), 1,
-                    cv2.LINE_AA)
+        from .frame import draw_label
+
+        draw_label(bgr, f"z-depth {lo:g}-{hi:g} m, black: no hit", (6, depth.shape[0] - 8))
     return bgr[..., ::-1].copy()
 
 

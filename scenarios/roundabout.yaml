@@ -6,6 +6,7 @@ duration_s: 100.0
 step_s: 0.1
 target:
   route: random              # or a list of edge ids (via-points)
+  route_preference: roundabouts  # random routes go through the roundabout (none: as before; docs/networks.md)
   speed_factor: 0.6          # 40 % below the speed limit, as released
   obey_red_lights: false     # as released: lights turn green for the target as it approaches
   brakes: []                 # e.g. [{at_s: 40, decel_mps2: 8, hold_s: 2}]
@@ -17,6 +18,7 @@ ego:
 controller:
   type: mpc
   mpc:
+    reference: trail         # follow the target's own path at the follow distance; paper: Sec. III-A's point
     horizon_steps: 10
     dt_s: 0.1
 perturbation:

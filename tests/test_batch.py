@@ -208,7 +208,7 @@ def test_suite_runs_in_worker_processes_and_writes_table_and_report(smoke_one_wo
 
 def test_failures_are_isolated_recorded_and_the_batch_goes_on(tmp_path, monkeypatch, capsys):
     """A segfaulting worker (for real, via the test hook), an episode that raises (a real start-up
-    error: no edge long enough for the gap), one that exceeds timeout_s (a real 600 s episode) and
+    error: its first route edge is too short for the gap), one that exceeds timeout_s (a real 600 s episode) and
     one that succeeds after them on a replaced worker."""
     suite_file = tmp_path / "faults.yaml"
     suite_file.write_text(f"""
@@ -218,7 +218,7 @@ set: {{duration_s: 2.0, output.plot: false}}
 episodes:
   - {{name: segv}}
   - {{name: slow, duration_s: 600.0}}
-  - {{name: broken, ego.initial_gap_m: 100000.0}}
+  - {{name: broken, ego.initial_gap_m: 200.0, target.route: [rE_rN]}}
   - {{name: fine}}
 timeout_s: 8
 """)
@@ -233,7 +233,7 @@ timeout_s: 8
     assert "SIGSEGV" in table.loc["segv", "error"]
     assert table.loc["slow", "batch_status"] == "timeout" and "timeout_s=8" in table.loc["slow", "error"]
     assert table.loc["broken", "batch_status"] == "error"
-    assert "RouteError" in table.loc["broken", "error"] and "long enough" in table.loc["broken", "error"]
+    assert "RouteError" in table.loc["broken", "error"] and "need 214.4 m" in table.loc["broken", "error"]
     assert table.loc["fine", "batch_status"] == "ok" and table.loc["fine", "status"] == "completed"
     # No half-written episode folders of the killed workers are left behind.
     assert sorted(p.name for p in (out / "episodes").iterdir()) == [table.loc["fine", "episode_id"]]
@@ -314,3 +314,54 @@ def test_a_second_batch_on_the_same_folder_is_refused(tmp_path):
         with pytest.raises(UserError, match="another cosim batch is running"):
             run_suite(load_suite(SMOKE), out, workers=1)
     assert not list((out / "results").glob("*.json")) and not (out / "suite.yaml").exists()
+
+
+# ------------------------------------------------------------------ hostile suites (issue 12)
+
+def test_a_huge_matrix_is_refused_before_any_episode_is_built():
+    """10^7 episodes used to validate silently for minutes: the count comes first."""
+    data = {"base": ROUNDABOUT, "matrix": {f"k{i}": list(range(10)) for i in range(7)}}
+    t0 = time.monotonic()
+    with pytest.raises(ScenarioError, match="10000000 episodes .* more than the limit of 10000; .* --max-episodes 10000000"):
+        suite_from_dict(data, source="big.yaml")
+    assert time.monotonic() - t0 < 2.0
+    small = {"base": ROUNDABOUT, "matrix": {"seed": [0, 1, 2]}}
+    with pytest.raises(ScenarioError, match="3 episodes .* more than the limit of 2"):
+        suite_from_dict(small, max_episodes=2)
+    assert len(suite_from_dict(small, max_episodes=3).episodes) == 3
+
+
+def test_empty_matrix_only_on_purpose_and_one_scenario_listed_once():
+    with pytest.raises(ScenarioError, match=r"matrix: is empty; list values under it, or write `matrix: \{\}`"):
+        suite_from_dict({"base": ROUNDABOUT, "matrix": None}, source="s.yaml")
+    assert len(suite_from_dict({"base": ROUNDABOUT, "matrix": {}}).episodes) == 1  # written {} on purpose
+    with pytest.raises(ScenarioError) as info:  # seed 0 is the base's own seed
+        suite_from_dict({"base": ROUNDABOUT, "episodes": [{"seed": 0}, {"name": "roundabout"}]}, source="s.yaml")
+    first, second = episode_id({"seed": 0}), episode_id({"name": "roundabout"})
+    assert f"episodes {first} (seed=0) and {second} (name=roundabout) are the same scenario; list it once" in str(info.value)
+    with pytest.raises(ScenarioError, match="are the same scenario"):
+        suite_from_dict({"base": ROUNDABOUT, "matrix": {"perturbation.level": [0, 0.0]}})
+
+
+def test_a_corrupt_network_fails_validation_before_the_batch(tmp_path):
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text('<net version="1.9"><edge id="a"')
+    with pytest.raises(NetworkError, match=f"s.yaml: episode .*: {bad}: cannot be read as a SUMO network"):
+        suite_from_dict({"base": ROUNDABOUT, "matrix": {"network": ["roundabout", str(bad)]}}, source="s.yaml")
+
+
+def test_batch_announces_its_size_marks_its_folder_and_resumes(tmp_path, capsys):
+    suite = tmp_path / "one.yaml"
+    suite.write_text(f"name: one\nbase: {ROUNDABOUT}\nset: {{duration_s: 1.0, output.plot: false}}\n")
+    out = tmp_path / "out"
+    assert cli_main(["batch", str(suite), "--out", str(out), "--no-progress"]) == 0
+    err = capsys.readouterr().err
+    assert f"cosim batch: one: 1 episodes, 0 done already, 1 to run on 1 local worker; {out}" in err
+    from cosim.outputs import read_marker
+
+    assert read_marker(out)["kind"] == "batch"
+    assert read_marker(next((out / "episodes").iterdir()))["kind"] == "run"
+    (out / "my_notes.txt").write_text("mine")  # a resumable folder keeps what the user adds
+    assert cli_main(["batch", str(suite), "--out", str(out), "--no-progress"]) == 0
+    assert "1 episodes, 1 done already, 0 to run" in capsys.readouterr().err
+    assert (out / "my_notes.txt").read_text() == "mine"

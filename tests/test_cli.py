@@ -38,8 +38,8 @@ BASE = "name: t\nnetwork: roundabout\nduration_s: 3\n"
     ("name: t\nnetwork: [roundabout\n", ["s.yaml", "malformed YAML"]),
     (BASE + "targte: {}\n", ["targte: unknown key", "did you mean 'target'"]),
     (BASE + "seed: many\n", ["seed: expected an integer", "'many'"]),
-    (BASE.replace("duration_s: 3", "duration_s: -5"), ["duration_s: must be > 0"]),
-    (BASE + "step_s: 0\n", ["step_s: must be > 0"]),
+    (BASE.replace("duration_s: 3", "duration_s: -5"), ["duration_s: must be in (0, 14400]"]),
+    (BASE + "step_s: 0\n", ["step_s: must be in [0.001, 1]"]),
     ("name: t\nnetwork: no_such_net\n", ["no_such_net"]),
     ("name: t\nnetwork: sumo:NoSuchFolder\n", ["sumo:NoSuchFolder"]),
     ("name: t\nnetwork: missing.net.xml\n", ["missing.net.xml"]),
@@ -126,5 +126,82 @@ def test_run_refuses_to_replace_a_folder_that_is_not_a_result(tmp_path):
     proc = cosim("run", REPO / "scenarios" / "roundabout.yaml", "--set", "duration_s=2", "--out", ".", cwd=tmp_path)
     assert_user_error(proc, "current folder")
     proc = cosim("run", REPO / "scenarios" / "roundabout.yaml", "--set", "duration_s=2", "--out", tmp_path)
-    assert_user_error(proc, "not a cosim result")
+    assert_user_error(proc, "not written by cosim")
     assert (tmp_path / "mycode.py").read_text() == "precious"
+
+
+# ---------------------------------------------------------------------- help and argument errors
+def _subparsers(parser, path=("cosim",)):
+    """(command path, parser) for the top level and every subcommand, nested ones too."""
+    import argparse
+
+    yield path, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                yield from _subparsers(sub, path + (name,))
+
+
+def test_every_option_of_every_subcommand_has_help_naming_its_default():
+    import argparse
+
+    from cosim.cli import _parser
+
+    missing = []
+    for path, parser in _subparsers(_parser()):
+        formatter = parser._get_formatter()
+        for action in parser._actions:
+            if isinstance(action, (argparse._HelpAction, argparse._SubParsersAction)):
+                continue
+            name = "/".join(action.option_strings) or action.dest
+            text = formatter._get_help_string(action) if action.help else ""
+            if not text:
+                missing.append(f"{' '.join(path)} {name}: no help")
+            elif action.option_strings and not action.required and "default" not in text.lower():
+                missing.append(f"{' '.join(path)} {name}: help does not say its default")
+            elif "(default: )" in text:
+                missing.append(f"{' '.join(path)} {name}: empty default")
+    assert not missing, "\n".join(missing)
+    # and the formatter really prints them
+    assert "(default: 1)" in subprocess.run([sys.executable, "-m", "cosim", "batch", "-h"], capture_output=True,
+                                            text=True).stdout
+
+
+def test_cosim_alone_prints_the_help(capsys):
+    from cosim.cli import main
+
+    assert main([]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("usage: cosim") and "run" in err and "batch" in err and "bench" in err
+
+
+@pytest.mark.parametrize("argv, shown", [
+    (["bench", "foo"], "argument BENCH: invalid choice: 'foo'"),
+    (["train", "nosuch", "--data", "d", "--out", "o"], "argument MODEL: invalid choice"),
+    (["data", "sizes", "x"], "argument ACTION: invalid choice"),
+    (["nosuch"], "argument COMMAND: invalid choice"),
+])
+def test_argument_errors_name_what_the_help_shows(argv, shown, capsys):
+    from cosim.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert shown in err
+    assert "argument what" not in err and "argument kind" not in err and "argument command" not in err
+
+
+def test_bench_takes_set_like_run(capsys):
+    from cosim.cli import main
+
+    assert main(["bench", "mpc", "--set", "network=sumo:nosuch"]) == 2  # reaches the scenario: a network error
+    assert "sumo:nosuch" in capsys.readouterr().err
+    assert main(["bench", "render", "--set", "seed=3"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["cosim: error: --set seed: bench render takes only --set network=..."]
+
+
+def test_a_suite_given_to_run_says_to_use_batch(tmp_path):
+    proc = cosim("run", REPO / "suites" / "smoke.yaml")
+    assert_user_error(proc, "smoke.yaml: this is a suite", "cosim batch")

@@ -61,7 +61,9 @@ def test_same_seed_and_actions_give_identical_observations():
 def test_mpc_through_the_env_tracks_and_ends_with_the_paper_metrics():
     from cosim.controllers import make_controller
 
-    env = make(observation="state", duration_s=8.0)
+    # the reward's reference is the paper's point (docs/env.md), so drive the paper's MPC formulation
+    env = make(observation="state", duration_s=8.0,
+               overrides={"controller.mpc.reference": "paper", "controller.mpc.target_brake_mps2": 0.0})
     try:
         env.reset(seed=1)
         ep = env.unwrapped._episode

@@ -137,8 +137,8 @@ def test_expert_labels_are_logged_and_never_applied(tmp_path, scenario_dict, con
 def test_unknown_component_types_name_the_field(scenario_dict):
     with pytest.raises(ScenarioError, match=r"expert\.type: unknown controller 'mcp'; did you mean 'mpc'"):
         scenario_from_dict(scenario_dict(expert={"type": "mcp"}))
-    with pytest.raises(ScenarioError, match=r"perception\.type: unknown perception 'lidar'"):
-        scenario_from_dict(scenario_dict(perception={"type": "lidar"}))
+    with pytest.raises(ScenarioError, match=r"perception\.type: unknown perception 'radar'"):
+        scenario_from_dict(scenario_dict(perception={"type": "radar"}))
     with pytest.raises(ScenarioError, match=r"controller\.policy\.control: controller.type 'policy' needs"):
         scenario_from_dict(scenario_dict(controller={"type": "policy"}))
     with pytest.raises(ScenarioError, match=r"sensors\.camera\.views\[1\]: unknown camera 'polcy'; did you mean 'policy'"):

@@ -61,6 +61,24 @@ def test_crossing_the_divider_counts_once(straight):
     assert mon.counts.offroad == 0 and mon.counts.collisions == 0
 
 
+def test_released_counting_is_one_per_frame_in_contact(straight):
+    """The released code's counting: every frame touching a marking adds one (lane_invasion_ticks)."""
+    mon = InfractionMonitor(straight)
+    # Cross the divider (y = -3.2) at 0.1 m per frame: the 1.8 m wide car touches it while
+    # |y + 3.2| <= 0.9, i.e. y = -4.05 ... -2.35: 18 frames, one invasion.
+    for k, y in enumerate(-4.75 + 0.1 * np.arange(32)):
+        mon.update(k, car(60.0 + k, y))
+    assert (mon.counts.lane_invasions, mon.counts.lane_invasion_ticks) == (1, 18)
+    for k in range(5):  # clear of every line
+        mon.update(40 + k, car(100.0 + k, -4.8))
+    for k in range(20):  # ride along the divider for 2 s: still one (new) invasion, 20 ticks
+        mon.update(50 + k, car(110.0 + k, -3.2))
+    assert (mon.counts.lane_invasions, mon.counts.lane_invasion_ticks) == (2, 38)
+    assert [e.kind for e in mon.events] == ["lane_invasion", "lane_invasion"]  # ticks are no events
+    assert InfractionCounts(lane_invasion_ticks=38).minus(InfractionCounts(lane_invasion_ticks=40)) \
+        == InfractionCounts()
+
+
 def test_riding_along_a_marking_counts_once(straight):
     mon = InfractionMonitor(straight)
     for k in range(150):

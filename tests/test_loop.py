@@ -38,9 +38,13 @@ def test_mpc_keeps_the_target_and_its_distance(tmp_path, scenario_dict):
     assert r.summary["route_completion"] == 1.0
     assert r.summary["collisions"] == 0
     gap = r.log["gap_m"][100:]
-    d_safe = s.ego.length_m * (1 + 0.2 * r.log["target_v"][100:])
-    # centre distance ≈ d_safe + half the target (the MPC aims at d_safe behind the target's centre)
-    assert np.median(np.abs(gap - d_safe)) < 3.0
+    from cosim.controllers.mpc import MPCController
+    from cosim.ego import make_model
+
+    mpc = MPCController(make_model(s.ego.model, s.ego.params), s.controller.mpc, s.step_s)
+    d_follow = mpc.follow_distance_m(r.log["target_v"][100:])
+    # centre distance ≈ the follow distance (d_safe, or what a brakeless ego needs behind a braking target)
+    assert np.median(np.abs(gap - d_follow)) < 3.0
     assert r.summary["mpc_failures"] == 0
 
 

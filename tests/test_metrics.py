@@ -18,6 +18,7 @@ from cosim.metrics import (
     mean_translation_error,
     pose_distance_matrix,
     relative_counts,
+    released_control_timing,
     route_completion_distance,
     route_completion_frames,
     route_progress,
@@ -230,6 +231,19 @@ def test_control_difference():
     assert math.isnan(control_difference(ego, target, np.zeros((0, 2), dtype=int)))
 
 
+def test_released_control_timing_shifts_by_one_frame():
+    u = np.array([[0.5, 0.1], [0.7, -0.2], [0.2, 0.0]])
+    np.testing.assert_array_equal(released_control_timing(u), [[0.0, 0.0], [0.5, 0.1], [0.7, -0.2]])
+    assert released_control_timing(np.zeros((0, 2))).shape == (0, 2)
+    # Pairs (ego 1, target 0), (ego 2, target 1). cosim: |e1 - t0| = 0, |e2 - t1| = 0.5 -> 0.25.
+    # Released: |e0 - (0, 0)| = 1, |e1 - t0| = 0 -> 0.5.
+    ego = np.array([[1.0, 0.0], [0.0, 0.0], [0.5, 0.0]])
+    target = np.zeros((3, 2))
+    pairs = [(1, 0), (2, 1)]
+    assert control_difference(ego, target, pairs) == pytest.approx(0.25)
+    assert control_difference(released_control_timing(ego), released_control_timing(target), pairs) == 0.5
+
+
 def test_inverse_model_round_trip():
     model = PaperModel()
     dt = 0.1
@@ -320,6 +334,36 @@ def test_summarize_episode_perfect_follower():
         assert key in summary
 
 
+@dataclass(frozen=True)
+class TickCounts(Counts):  # with the released lane-invasion counting, as InfractionCounts keeps it
+    lane_invasion_ticks: int = 0
+
+
+def test_summarize_episode_released_variants():
+    """Hand-computed: the released counting and control timing ('_code' keys)."""
+    dt, target, ego = _episode()
+    summary = summarize_episode(**ego, target_xyyawv=target, frames_survived=200, total_frames=200,
+                                ego_counts=TickCounts(lane_invasions=1, lane_invasion_ticks=12, collisions_vehicle=1),
+                                target_counts=TickCounts(lane_invasions=1, lane_invasion_ticks=4),
+                                end_gap_m=12.0, model=PaperModel(), dt=dt)
+    assert summary["lane_invasions"] == 1 and summary["lane_invasions_code"] == 12
+    assert summary["target_lane_invasions_code"] == 4
+    assert summary["infraction_coefficient"] == pytest.approx(0.8 * 0.5)
+    assert summary["infraction_coefficient_code"] == pytest.approx(0.8 ** 12 * 0.5)
+    assert summary["infraction_coefficient_relative_code"] == pytest.approx(0.8 ** 8 * 0.5)
+    # The ego runs 12 m = 15 frames behind: MTE starts at ego frame 15, matched to target frames
+    # 0..184 (185 pairs). Both cars hold the same throttle, so CD is 0; in the released timing the
+    # target's control 0 is (0, 0) while the ego's matched control (frame 15) is the throttle.
+    thr = ego["ego_controls"][0, 0]
+    assert summary["mte_pairs"] == 185
+    assert summary["cd"] == pytest.approx(0.0, abs=1e-9)
+    assert summary["cd_code"] == pytest.approx(thr / 185, rel=1e-6)
+    # Counts without the released counting: those keys are null.
+    plain = summarize_episode(**ego, target_xyyawv=target, frames_survived=200, total_frames=200,
+                              ego_counts=Counts(), target_counts=Counts(), end_gap_m=12.0, model=PaperModel(), dt=dt)
+    assert plain["lane_invasions_code"] is None and plain["infraction_coefficient_code"] is None
+
+
 def test_summarize_episode_early_end():
     dt, target, ego = _episode(n_total=200, n_ego=100)
     summary = summarize_episode(**ego, target_xyyawv=target, frames_survived=100, total_frames=200,
@@ -361,3 +405,96 @@ def test_summarize_episode_rejects_incomplete_counts():
                           ego_counts=SimpleNamespace(collisions_vehicle=0, collisions_static=0, offroad=0,
                                                      lane_invasions=0),
                           target_counts=Counts(), end_gap_m=5.0, model=PaperModel(), dt=dt)
+
+
+# ------------------------------------------------------------------ MTE matching in linear memory
+
+def _pursuit(n, seed, stop_at=None, lag=12, wobble_m=0.3):
+    """A target on a smooth looping path (speed changes, an optional stop) and an ego `lag` frames
+    behind on the same path, with a slow lateral wobble: the shape of a real pursuit log."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(n + lag) * 0.1
+    v = 7.0 + 3.0 * np.sin(t / rng.uniform(5, 9))
+    if stop_at is not None:
+        v[(t > stop_at) & (t < stop_at + 8)] = 0.0
+    s = np.cumsum(v) * 0.1
+    ang = s / 55.0
+    x, y = 55 * np.cos(ang) + 25 * np.cos(2.3 * ang), 55 * np.sin(ang) + 10 * np.sin(1.7 * ang)
+    yaw = np.unwrap(np.arctan2(np.gradient(y), np.gradient(x)))
+    path = np.stack([x, y, yaw], axis=1)
+    target = path[lag:].copy()
+    target[:, 2] = (target[:, 2] + np.pi) % (2 * np.pi) - np.pi  # SUMO's yaw is wrapped, the ego's is not
+    ego = path[:n].copy()
+    side = wobble_m * np.sin(t[:n] / 3.0)
+    ego[:, 0] -= side * np.sin(ego[:, 2])
+    ego[:, 1] += side * np.cos(ego[:, 2])
+    return ego, target
+
+
+def _matched_cost(a, b, rows, cols):
+    from cosim.metrics import pose_pair_cost
+
+    return float(pose_pair_cost(a[rows], b[cols]).sum())
+
+
+@pytest.mark.parametrize("n, seed, stop_at", [(300, 0, None), (900, 1, 20.0), (1500, 2, 60.0), (2500, 3, 5.0)])
+def test_sparse_matching_equals_dense_on_synthetic_pursuits(n, seed, stop_at):
+    from cosim.metrics import min_cost_pose_matching
+
+    ego, target = _pursuit(n, seed, stop_at)
+    for a, b in ((ego[37:], target), (target, ego[37:])):  # both shapes of the rectangle
+        dense = min_cost_pose_matching(a, b, "dense")
+        sparse = min_cost_pose_matching(a, b, "sparse")
+        assert len(sparse[0]) == len(dense[0]) == min(len(a), len(b))
+        assert len(set(sparse[1])) == len(sparse[1])  # a matching: no pose used twice
+        assert _matched_cost(a, b, *sparse) == pytest.approx(_matched_cost(a, b, *dense), rel=1e-12)
+    d, s = mean_translation_error(ego, target, method="dense"), mean_translation_error(ego, target, method="sparse")
+    assert s.start_index == d.start_index
+    assert s.value == pytest.approx(d.value, rel=1e-12)
+
+
+def test_sparse_matching_equals_dense_on_random_clouds():
+    """No pursuit structure at all (the sparse candidates are a poor guess): still the same optimum."""
+    from cosim.metrics import min_cost_pose_matching
+
+    rng = np.random.default_rng(5)
+    a = np.column_stack([rng.uniform(0, 30, (400, 2)), rng.uniform(-np.pi, np.pi, 400)])
+    b = np.column_stack([rng.uniform(0, 30, (450, 2)), rng.uniform(-np.pi, np.pi, 450)])
+    a[:50] = a[0]  # fifty identical poses: ties and a crowded neighbourhood
+    dense, sparse = min_cost_pose_matching(a, b, "dense"), min_cost_pose_matching(a, b, "sparse")
+    assert _matched_cost(a, b, *sparse) == pytest.approx(_matched_cost(a, b, *dense), rel=1e-12)
+
+
+def test_sparse_matching_equals_dense_on_real_logs(tmp_path):
+    """Real episodes (cosim.run, SUMO and the MPC): a plain one and a perturbed one."""
+    import cosim
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    for i, overrides in enumerate((["duration_s=45", "seed=1"], ["duration_s=45", "seed=2", "perturbation.level=0.5"])):
+        cosim.run(cosim.load_scenario(repo / "scenarios" / "roundabout.yaml", overrides), tmp_path / f"r{i}")
+        log = np.load(tmp_path / f"r{i}" / "log.npz")
+        ego = np.stack([log["ego_x"], log["ego_y"], log["ego_yaw"]], axis=1)
+        n = len(ego)
+        target = np.stack([log["target_track_x"], log["target_track_y"], log["target_track_yaw"]], axis=1)[:n]
+        d, s = mean_translation_error(ego, target, method="dense"), mean_translation_error(ego, target, method="sparse")
+        assert n > 400 and s.n == d.n
+        assert s.value == pytest.approx(d.value, rel=1e-12)
+        summary = json.loads((tmp_path / f"r{i}" / "summary.json").read_text())
+        assert summary["mte"] == pytest.approx(s.value, rel=1e-12)
+
+
+def test_mte_memory_grows_linearly():
+    """12,000 frames (a 20-minute episode): the dense matrix alone would take 1.15 GB."""
+    import tracemalloc
+
+    ego, target = _pursuit(12_000, 4, stop_at=300.0)
+    tracemalloc.start()
+    try:
+        res = mean_translation_error(ego, target)  # 'auto' picks the sparse matching at this size
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert res.n == 12_000 - res.start_index
+    assert peak < 150e6, f"peak {peak / 1e6:.0f} MB"
+    assert res.value == pytest.approx(0.3 * 2 / np.pi, abs=0.1)  # mean |wobble| + the lag's residual

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import subprocess
 import sys
@@ -19,6 +20,11 @@ from cosim.world import Observation, VehicleState
 
 TARGET_LENGTH_M = 4.7
 DT = 0.1
+# The paper's formulation (Sec. III-A): its reference point, and a clearance that assumes the target
+# stops the way the ego does, so that steady following sits at d_safe. The analytic oracles below
+# (d_safe, the cost's dead zone) are for it; the defaults (trail reference, target braking at
+# 4.5 m/s^2) have their own tests further down.
+PAPER = MPCConfig(reference="paper", target_brake_mps2=0.0)
 
 
 def target_state(x, y, yaw, v, accel=0.0) -> VehicleState:
@@ -146,7 +152,7 @@ def test_config_validation():
 
 @pytest.mark.parametrize("model", [PaperModel(), BicycleModel()], ids=["paper", "bicycle"])
 def test_straight_target_converges_to_d_safe_and_its_speed(model):
-    config = MPCConfig()
+    config = PAPER
     ctl, log = run_straight(model, config, heading=0.7, speed=7.0, gap0=15.0, duration_s=12.0)
     d_safe = model.length_m * (1 + config.safe_distance_gain_per_mps * 7.0)
     final = log[-40:]
@@ -160,7 +166,7 @@ def test_straight_target_converges_to_d_safe_and_its_speed(model):
 
 
 def test_mpc_dt_differs_from_simulation_step():
-    config = MPCConfig()
+    config = PAPER
     model = PaperModel()
     _, log = run_straight(model, config, heading=-2.0, speed=5.0, gap0=12.0, duration_s=8.0, step_s=0.05)
     d_safe = model.length_m * (1 + config.safe_distance_gain_per_mps * 5.0)
@@ -172,7 +178,7 @@ def test_circular_target_is_followed_without_chattering():
     """Radius 25 m at 7 m/s for 100 s (4.5 laps), target yaw reported wrapped."""
     model = PaperModel()
     radius, speed = 25.0, 7.0
-    ctl = MPCController(model, MPCConfig(), DT)
+    ctl = MPCController(model, PAPER, DT)
     back = -9.0 / radius
     ego = EgoState(radius * math.cos(back), radius * math.sin(back), back + math.pi / 2, speed)
     distance, radial, steer = [], [], []
@@ -198,7 +204,7 @@ def test_circular_target_is_followed_without_chattering():
 @pytest.mark.parametrize("reported", [math.pi - 0.01, -math.pi + 0.01], ids=["+pi", "-pi"])
 def test_target_heading_near_pi_gives_no_spin(reported):
     model = PaperModel()
-    ctl = MPCController(model, MPCConfig(), DT)
+    ctl = MPCController(model, PAPER, DT)
     ego = EgoState(10.0, 0.02, math.pi - 0.005, 6.0)  # driving west, continuous yaw near +pi
     x_t = 0.0
     yaws, steer = [], []
@@ -217,7 +223,7 @@ def test_target_heading_near_pi_gives_no_spin(reported):
 def test_bicycle_brakes_for_a_hard_stop_and_keeps_clear():
     """The scenario's default brake event (8 m/s^2) with the released constant-velocity prediction."""
     model = BicycleModel()
-    config = MPCConfig()
+    config = PAPER
     d_safe = model.length_m * (1 + config.safe_distance_gain_per_mps * 7.0)
     _, log = run_straight(model, config, heading=0.3, speed=7.0, gap0=d_safe, duration_s=20.0, brake_at_s=8.0, decel=8.0)
     assert log[:, 0].min() > (model.length_m + TARGET_LENGTH_M) / 2
@@ -235,7 +241,7 @@ def test_paper_model_coasts_to_a_stop_behind_a_braking_target():
     target's deceleration: a constant-velocity prediction sees the stop too late for coasting.
     """
     model = PaperModel()
-    config = MPCConfig(target_prediction="constant_acceleration")
+    config = dataclasses.replace(PAPER, target_prediction="constant_acceleration")
     d_safe = model.length_m * (1 + config.safe_distance_gain_per_mps * 7.0)
     _, log = run_straight(model, config, heading=0.0, speed=7.0, gap0=d_safe + dead_zone_m(config),
                           duration_s=25.0, brake_at_s=8.0, decel=2.0, tell_accel=True)
@@ -245,7 +251,7 @@ def test_paper_model_coasts_to_a_stop_behind_a_braking_target():
 
 def test_extra_sqp_iterations_still_converge():
     model = PaperModel()
-    config = MPCConfig(sqp_iterations=3)
+    config = dataclasses.replace(PAPER, sqp_iterations=3)
     ctl, log = run_straight(model, config, heading=1.2, speed=8.0, gap0=20.0, duration_s=8.0)
     d_safe = model.length_m * (1 + config.safe_distance_gain_per_mps * 8.0)
     assert abs(log[-1, 0] - d_safe) < dead_zone_m(config) + 0.1
@@ -318,3 +324,90 @@ def test_act_uses_the_estimate_and_stops_safely_without_one():
         assert ctl.act(blind) == Control(throttle=expected_throttle, steer=0.0)
         assert ctl.failures == 0 and ctl.last_result is None  # nothing was solved this step
         assert not ctl.solve(ego, target_state(20.0, 0.0, 0.0, 5.0)).fallback  # and it resumes
+
+
+# ------------------------------------------------------------- the defaults: trail, braking target
+
+def _bend_path(s: float, radius: float):
+    """Along +x to s = 0, a 90-degree left arc of `radius`, then along +y: (x, y, yaw) at arc s."""
+    if s <= 0:
+        return s, 0.0, 0.0
+    arc = radius * math.pi / 2
+    if s <= arc:
+        a = s / radius
+        return radius * math.sin(a), radius * (1 - math.cos(a)), a
+    return radius, radius + (s - arc), math.pi / 2
+
+
+def _distance_to_bend(x, y, radius):
+    if x <= 0:
+        return abs(y)
+    if y >= radius:
+        return abs(x - radius)
+    return abs(math.hypot(x, y - radius) - radius)
+
+
+def run_bend(config, radius=15.0, speed=12.0, duration_s=12.0):
+    """Target at constant speed through the bend; the ego starts on the path at the follow distance.
+    Returns the controller and, per step, the ego's distance from the path and its steer."""
+    model = PaperModel()
+    ctl = MPCController(model, config, DT)
+    s0 = -60.0
+    ego = EgoState(s0 - ctl.follow_distance_m(speed), 0.0, 0.0, speed)
+    rows = []
+    for i in range(int(round(duration_s / DT))):
+        result = ctl.solve(ego, target_state(*_bend_path(s0 + speed * i * DT, radius), speed))
+        ego = model.step(ego, result.control, DT)
+        rows.append((_distance_to_bend(ego.x, ego.y, radius), result.control.steer))
+    return ctl, np.array(rows)
+
+
+def test_trail_reference_drives_where_the_target_drove_and_the_paper_point_cuts_the_bend():
+    trail_ctl, trail = run_bend(MPCConfig())
+    paper_ctl, paper = run_bend(dataclasses.replace(MPCConfig(), reference="paper"))
+    assert trail[:, 0].max() < 0.1  # on the target's path through a 15 m bend at 12 m/s
+    assert paper[:, 0].max() > 1.0  # the point behind the target's centre cuts inside
+    assert np.mean(np.abs(np.diff(trail[:, 1]))) < 0.005 and bound_to_bound_flips(trail[:, 1]) == 0
+    assert trail_ctl.failures == paper_ctl.failures == 0
+
+
+def test_default_follow_distance_lets_a_brakeless_ego_coast_behind_a_braking_target():
+    """Paper model, no brake: from v it coasts v / k (k = drag 0.505 /s, 13.9 m from 7 m/s). The
+    default keeps the gap at which that is enough behind a target braking at target_brake_mps2."""
+    model = PaperModel()
+    config = MPCConfig()
+    ctl = MPCController(model, config, DT)
+    v, k = 7.0, model.p.drag_per_s
+    coast = sum(v * (1 - k * DT) ** i * DT for i in range(600))  # the discrete model's own sum
+    in_line = (model.length_m + TARGET_LENGTH_M) / 2 + config.clearance_m
+    expected = in_line + 1.5 + coast - v ** 2 / (2 * config.target_brake_mps2)
+    assert ctl.follow_distance_m(v) == pytest.approx(expected, abs=0.15)  # the table's 1 m/s steps
+    assert ctl.follow_distance_m(v) > model.length_m * (1 + config.safe_distance_gain_per_mps * v)
+    _, log = run_straight(model, config, heading=0.4, speed=v, gap0=expected, duration_s=25.0,
+                          brake_at_s=8.0, decel=config.target_brake_mps2)
+    settled = log[60:80, 0]
+    assert np.all(np.abs(settled - ctl.follow_distance_m(v)) < dead_zone_m(config) + 0.1)
+    assert log[:, 0].min() > (model.length_m + TARGET_LENGTH_M) / 2 + 0.5  # coasted to a stop behind it
+    assert log[-1, 1] < 0.05
+    # The paper's clearance (target stops as the ego would) follows at d_safe and cannot.
+    _, paper = run_straight(model, PAPER, heading=0.4, speed=v, gap0=10.0, duration_s=25.0,
+                            brake_at_s=8.0, decel=config.target_brake_mps2)
+    assert paper[:, 0].min() < (model.length_m + TARGET_LENGTH_M) / 2
+
+
+def test_trail_is_seeded_from_the_ego_and_read_behind_the_target():
+    from cosim.controllers.mpc import _Trail
+
+    trail = _Trail(0.5)
+    trail.add(np.array([10.0, 0.0, 0.0, 4.0]), np.array([0.0, 0.0, 0.0]))  # ego 10 m behind on the line
+    for x in np.arange(10.5, 20.01, 0.5):
+        trail.add(np.array([x, 0.0, 0.0, 6.0]), np.array([0.0, 0.0, 0.0]))
+    points, yaws, speeds = trail.points_behind(np.array([-15.0, -5.0, 2.0]), np.array([1.0, 0.0]), 0.0)
+    np.testing.assert_allclose(points, [[5.0, 0.0], [15.0, 0.0], [22.0, 0.0]], atol=1e-9)
+    np.testing.assert_allclose(yaws, 0.0, atol=1e-9)
+    assert speeds[0] == 4.0 and speeds[1] == 6.0 and math.isnan(speeds[2])  # ahead: not driven yet
+    arc, tangent = trail.project(np.array([[12.0, 1.0], [25.0, -0.5]]), np.array([1.0, 0.0]))
+    np.testing.assert_allclose(arc, [-8.0, 5.0], atol=1e-9)
+    np.testing.assert_allclose(tangent, [[1.0, 0.0], [1.0, 0.0]], atol=1e-9)
+    trail.add(np.array([60.0, 0.0, 0.0, 6.0]), np.array([50.0, 0.0, 0.0]))  # a jump: a new trail
+    assert len(trail) == 21

@@ -13,6 +13,12 @@ import sumolib
 from cosim.errors import NetworkError, UserError
 from cosim.networks import (
     BUILTIN_DIR,
+    USABLE_MIN_DRIVE_S,
+    format_network_listing,
+    paper_ego_top_speed_mps,
+    route_graph,
+    usability,
+    user_networks_dir,
     NetworkRef,
     NetworkStats,
     _tarjan,
@@ -168,7 +174,8 @@ def test_drt_stats():
     assert stats.edges > 1000 and stats.traffic_lights > 0
 
 
-def test_list_networks_has_builtins_then_sumo_folders():
+def test_list_networks_has_builtins_then_sumo_folders(monkeypatch, tmp_path):
+    monkeypatch.setenv("COSIM_NETWORKS_DIR", str(tmp_path))  # no imported networks
     refs = list_networks()
     names = [r.name for r in refs]
     assert names[: len(BUILTINS)] == sorted(BUILTINS)
@@ -309,3 +316,93 @@ def test_libsumo_drives_a_car_on_every_builtin():
             assert 200.0 < libsumo.vehicle.getDistance("v") <= 40 * 13.89, name
         finally:
             libsumo.close()
+
+
+# ------------------------------------------------------------------ route graph, usability, user:
+
+def test_route_graph_of_the_roundabout_network():
+    """Ring rE rN rW rS; approaches o*_r* and r*_o*; the square's corners c* join o* nodes."""
+    graph = route_graph(resolve_network("roundabout").path)
+    _, edges = _sources("roundabout")
+    ring = set(edges.find("roundabout").get("edges").split())
+    assert graph.roundabout_edges == ring
+    assert graph.roundabout_exits == {f"r{d}_o{d}" for d in "ENWS"}
+    # Intersections join 3 roads: the ring nodes (two ring neighbours and an approach) and the
+    # approach ends on the square (approach and two corners); the corners are bends.
+    assert graph.junction_edges == {e.get("id") for e in edges.findall("edge") if not e.get("to").startswith("c")}
+    assert graph.cyclic and graph.core == graph.random_edges and len(graph.core) == 28
+    route = ["cSE_oS", "oS_rS", "rS_rE", "rE_rN", "rN_oN", "oN_cNW"]
+    assert graph.roundabouts_entered(route) == 1
+    assert graph.roundabouts_entered(["rS_rE", "rE_rN", "rN_oN"]) == 0  # already on the ring
+    assert graph.junctions_crossed(route) == 5  # oS, rS, rE, rN, oN (not the end of the last edge)
+
+
+def test_one_way_chain_is_usable_for_as_long_as_its_route_lasts(tmp_path):
+    from netbuild import build_net
+
+    nodes = "".join(f'<node id="n{i}" x="{200 * i}" y="0"/>' for i in range(4))
+    edges = "".join(f'<edge id="e{i}" from="n{i}" to="n{i + 1}" numLanes="1" speed="13.89"/>' for i in range(3))
+    net = build_net(tmp_path, "chain", nodes, edges)
+    graph = route_graph(net)
+    assert not graph.cyclic and graph.random_edges == {"e0", "e1", "e2"}
+    lengths = [graph.lengths[f"e{i}"] for i in range(3)]
+    expected_s = sum(lengths) / 13.89 / 0.6  # from the first edge to the end at 0.6 of the limit
+    assert graph.longest_drive_s(["e0"]) == pytest.approx(expected_s, rel=1e-6)
+    u = usability(net)
+    assert u.usable == (expected_s >= USABLE_MIN_DRIVE_S) and u.routes == f"up to {expected_s:.0f} s"
+    short = build_net(tmp_path, "stub", '<node id="a" x="0" y="0"/><node id="b" x="120" y="0"/>',
+                      '<edge id="s" from="a" to="b" numLanes="1" speed="13.89"/>')
+    u = usability(short)
+    assert not u.usable and "longest route lasts 14 s" in u.reason
+
+
+def test_usability_of_the_shipped_networks():
+    for name in BUILTINS + ["sumo:A10KW", "sumo:fkk_in"]:
+        u = usability(resolve_network(name))
+        assert u.usable and u.routes == "endless", name
+    u = usability(resolve_network("sumo:corridor"))  # one-way: routes end at the border
+    assert u.usable and u.routes.startswith("up to ")
+    u = usability(resolve_network("sumo:racing"))
+    assert not u.usable and u.reason == "no road that passenger cars may use"
+    u = usability(resolve_network("sumo:highway"))
+    assert not u.usable and u.target_kmh / 3.6 > paper_ego_top_speed_mps()
+    assert "set target.speed_factor: 0.3" in u.reason  # 0.95 * 14.06 / 44.44 m/s, floored
+
+
+def test_user_networks_resolve_list_and_print(monkeypatch, tmp_path):
+    from netbuild import build_net
+
+    monkeypatch.setenv("COSIM_NETWORKS_DIR", str(tmp_path / "nets"))
+    assert user_networks_dir() == tmp_path / "nets"
+    folder = tmp_path / "nets" / "bikes"
+    folder.mkdir(parents=True)
+    build_net(folder, "bikes", '<node id="a" x="0" y="0"/><node id="b" x="300" y="0"/>',
+              '<edge id="p" from="a" to="b" numLanes="1" speed="5" allow="bicycle"/>')
+    (tmp_path / "nets" / "empty").mkdir()  # no net file: not a network
+    ref = resolve_network("user:bikes")
+    assert ref == NetworkRef(name="user:bikes", path=folder / "bikes.net.xml", kind="user")
+    names = [r.name for r in list_networks()]
+    assert names.index("user:bikes") == len(BUILTINS) and "user:empty" not in names
+    with pytest.raises(NetworkError, match=r"unknown imported network 'user:bike'; did you mean 'user:bikes'\?"):
+        resolve_network("user:bike")
+    listing = format_network_listing([resolve_network("town"), ref])
+    lines = listing.splitlines()
+    assert lines[0].split()[-1] == "routes" and lines[2].split()[0] == "town" and lines[2].split()[-1] == "endless"
+    assert lines[-2] == "not usable with the default scenario:"
+    assert lines[-1].split(None, 1) == ["user:bikes", "no road that passenger cars may use"]
+
+
+def test_network_errors_name_the_file_first_and_separate_their_parts(tmp_path):
+    from cosim.errors import NetworkError
+    from cosim.networks import resolve_network
+
+    with pytest.raises(NetworkError, match=r"unknown SUMO network 'sumo:nosuch'; folders of "):
+        resolve_network("sumo:nosuch")
+    with pytest.raises(NetworkError, match=r"unknown network 'nosuch'; built-in networks: "):
+        resolve_network("nosuch")
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text("<routes/>")
+    with pytest.raises(NetworkError, match=rf"^{bad}: not a SUMO network"):
+        resolve_network(str(bad))
+    with pytest.raises(NetworkError, match=rf"^{tmp_path / 'none.net.xml'}: network file not found"):
+        resolve_network(str(tmp_path / "none.net.xml"))

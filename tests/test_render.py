@@ -250,7 +250,7 @@ def test_write_frame_images_round_trips_depth(tmp_path):
 def test_episode_video_writes_an_mp4_atomically(straight_net, tmp_path):
     import imageio_ffmpeg
 
-    from cosim.render.video import EpisodeVideo
+    from cosim.render.video import MAP_MIN_PANEL_PX, MAP_WINDOW_M, EpisodeVideo
 
     out = tmp_path / "ep.mp4"
     rgb = np.full((64, 96, 3), 120, np.uint8)
@@ -262,22 +262,100 @@ def test_episode_video_writes_an_mp4_atomically(straight_net, tmp_path):
         assert not out.exists()  # only the temporary file exists until close
     fresh = EpisodeVideo(tmp_path / "unused.mp4", 10.0, straight_net)  # no trails yet
     composed = fresh.compose(WorldSnapshot(0, 0.0, ego, target, ()), Frame(rgb, np.ones((64, 96), np.float32)))
-    assert composed.shape == (64, 96 + 64, 3)
-    assert (composed[:, :96] == 120).all()
-    # the map panel follows the ego (blue, at the centre); the target (red) is 15 m = ~7 px east
+    side = MAP_MIN_PANEL_PX  # the map is at least this tall; the camera sits on top of a caption band
+    assert composed.shape == (side, 96 + side, 3)
+    assert (composed[:64, :96] == 120).all()
+    # the map panel follows the ego (blue, at the centre); the target (red) is 15 m east
     panel = composed[:, 96:].astype(int)
     blue = (panel[..., 2] > 200) & (panel[..., 0] < 100)
     red = (panel[..., 0] > 200) & (panel[..., 2] < 100)
     by, bx = np.argwhere(blue).mean(axis=0)
     ry, rx = np.argwhere(red).mean(axis=0)
-    assert abs(bx - 32) < 2 and abs(by - 32) < 2
-    assert rx - bx == pytest.approx(15 * 64 / 140, abs=1.5) and abs(ry - by) < 1.5
+    assert abs(bx - side / 2) < 2 and abs(by - side / 2) < 2
+    assert rx - bx == pytest.approx(15 * side / MAP_WINDOW_M, abs=1.5) and abs(ry - by) < 1.5
     assert out.is_file() and out.stat().st_size > 500
     reader = imageio_ffmpeg.read_frames(str(out))
     meta = next(reader)
-    assert tuple(meta["size"]) == (160, 64)
+    assert tuple(meta["size"]) == (96 + side, side)
     assert sum(1 for _ in reader) == 12
     assert [p.name for p in tmp_path.iterdir()] == ["ep.mp4"]
+
+
+def _ink_columns(image: np.ndarray) -> np.ndarray:
+    """Columns holding light text pixels."""
+    return np.flatnonzero((image.min(axis=2) > 128).any(axis=0))
+
+
+def _single_pass(shape, text, origin, box=(24, 24, 24)):
+    """The text written once, thickness 1, on its box: what a readable caption looks like."""
+    import cv2
+
+    ref = np.zeros(shape, np.uint8)
+    (w, h), baseline = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, 0.42, 1)
+    x, y = origin
+    cv2.rectangle(ref, (x - 3, y - h - 3), (x + w + 3, y + baseline), box, thickness=-1)
+    cv2.putText(ref, text, origin, cv2.FONT_HERSHEY_SIMPLEX, 0.42, (255, 255, 255), 1, cv2.LINE_AA)
+    return ref, (slice(y - h - 3, y + baseline + 1), slice(x - 3, x + w + 4))
+
+
+def test_video_caption_is_one_pass_of_text(straight_net, tmp_path):
+    """The caption was drawn twice (a wide black pass under a thin white one) and the passes did
+    not line up; it must equal one thin pass on its box, ink column for ink column."""
+    from cosim.render.video import EpisodeVideo, caption
+
+    ego = VehicleState("ego", 50, -1.6, 0.0, 8.3, 4.5, 1.8, role="ego")
+    target = VehicleState("t", 59.5, -1.6, 0.0, 8.0, 4.5, 1.8, role="target")
+    snap = WorldSnapshot(600, 60.0, ego, target, ())
+    rgb = np.full((64, 400, 3), 200, np.uint8)
+    composed = EpisodeVideo(tmp_path / "v.mp4", 10.0, straight_net).compose(snap, Frame(rgb, np.ones((64, 400), np.float32)))
+    text = caption(snap)
+    assert text == "t   60.0 s  ego  8.3 m/s  gap   9.5 m"
+    ref, (rows, cols) = _single_pass(composed.shape, text, (8, 64 + 20))
+    np.testing.assert_array_equal(composed[rows, cols], ref[rows, cols])
+    assert np.array_equal(_ink_columns(composed[rows, cols]), _ink_columns(ref[rows, cols]))
+    assert len(_ink_columns(ref[rows, cols])) > 100  # it is text, not an empty box
+
+
+def test_depth_legend_is_one_pass_of_text():
+    from cosim.render.io import depth_colormap
+
+    depth = np.full((100, 400), np.inf, np.float32)  # black everywhere: only the legend has ink
+    legend = depth_colormap(depth)
+    ref, (rows, cols) = _single_pass(legend.shape, "z-depth 0-80 m, black: no hit", (6, 92))
+    np.testing.assert_array_equal(legend[rows, cols], ref[rows, cols])
+    outside = np.ones(legend.shape[:2], bool)
+    outside[rows, cols] = False
+    assert not legend[outside].any()  # nothing drawn beyond the label's box
+
+
+def test_video_map_shows_the_route_ahead_and_both_trails(straight_net, tmp_path):
+    from cosim.render.video import MAP_MIN_PANEL_PX, MAP_WINDOW_M, EpisodeVideo
+
+    video = EpisodeVideo(tmp_path / "v.mp4", 10.0, straight_net)
+    for i in range(40):  # both cars drive east on lane E_0 (y = -4.8), the target 15 m ahead
+        ego = VehicleState("ego", 100 + i, -4.8, 0.0, 10.0, 4.5, 1.8, role="ego")
+        target = VehicleState("t", 115 + i, -4.8, 0.0, 10.0, 4.5, 1.8, role="target")
+        video._trails["ego"].append((ego.x, ego.y))
+        video._trails["target"].append((target.x, target.y))
+    line = video.route_polyline(["E"], target)
+    assert line[0] == pytest.approx([target.x, -4.8], abs=1e-6) and line[-1][0] == pytest.approx(400.0)
+    panel = video.compose(WorldSnapshot(40, 4.0, ego, target, ()), None, ["E"]).astype(int)
+    side = MAP_MIN_PANEL_PX
+    assert panel.shape == (side, side, 3)
+    px_per_m = side / MAP_WINDOW_M
+    row = int(round(side / 2))  # the ego is at the centre, on the lane's centre line
+
+    def colour_cols(mask):
+        return np.flatnonzero(mask[row - 3:row + 4].any(axis=0))
+
+    yellow = colour_cols((panel[..., 0] > 200) & (panel[..., 1] > 170) & (panel[..., 2] < 120))
+    blue = colour_cols((panel[..., 2] > 200) & (panel[..., 0] < 100))
+    red = colour_cols((panel[..., 0] > 150) & (panel[..., 1] < 100) & (panel[..., 2] < 120))  # anti-aliased
+    centre = side / 2
+    target_col = centre + 15 * px_per_m
+    assert yellow.min() >= target_col - 3 and yellow.max() > target_col + 100 * px_per_m  # ahead only
+    assert blue.min() < centre - 30 * px_per_m  # the ego's trail behind it
+    assert red.max() > target_col - 2 and red.min() < centre - 20 * px_per_m  # the target's trail
 
 
 def test_episode_video_map_only_and_bad_fps(straight_net, tmp_path):

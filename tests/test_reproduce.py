@@ -130,3 +130,13 @@ def test_tiny_reproduction_end_to_end_and_resume(tmp_path, capsys):
     again = rp.reproduce("tiny", out, progress=False, methods=["baseline", "three_camera"])
     assert again["stages"] == res["stages"]
     assert (out / "tables.json").read_text() == before
+
+
+def test_offset_recovered_from_the_two_labels():
+    from cosim.learning.augment import relabel
+    from cosim.learning.reproduce_report import _offset_from
+
+    rng = np.random.default_rng(0)
+    base = np.column_stack([rng.uniform(5, 20, 50), rng.uniform(-3, 3, 50), rng.uniform(-0.5, 0.5, 50)])
+    off = np.column_stack([rng.normal(0, 0.7, 50), rng.uniform(-3, 3, 50), rng.normal(0, 0.05, 50)])
+    np.testing.assert_allclose(_offset_from(base, relabel(base, off)), off, atol=1e-9)

@@ -49,10 +49,10 @@ def test_config_is_frozen():
     ("name: x\nnetwork: roundabout\negoo: {}\n", "egoo: unknown key; did you mean 'ego'?"),
     ("name: x\nnetwork: roundabout\nduration_s: fast\n", "duration_s: expected a number, got 'fast'"),
     ("name: x\nnetwork: roundabout\nseed: 1.5\n", "seed: expected an integer"),
-    ("name: x\nnetwork: roundabout\nduration_s: -3\n", "duration_s: must be > 0"),
-    ("name: x\nnetwork: roundabout\nduration_s: 0\n", "duration_s: must be > 0"),
-    ("name: x\nnetwork: roundabout\nstep_s: 0\n", "step_s: must be > 0"),
-    ("name: x\nnetwork: roundabout\nego: {paper: {length_m: -1}}\n", "ego.paper.length_m: must be > 0"),
+    ("name: x\nnetwork: roundabout\nduration_s: -3\n", "duration_s: must be in (0, 14400], got -3.0"),
+    ("name: x\nnetwork: roundabout\nduration_s: 0\n", "duration_s: must be in (0, 14400]"),
+    ("name: x\nnetwork: roundabout\nstep_s: 0\n", "step_s: must be in [0.001, 1]"),
+    ("name: x\nnetwork: roundabout\nego: {paper: {length_m: -1}}\n", "ego.paper.length_m: must be in [0.5, 20]"),
     ("name: x\nnetwork: roundabout\nego: {model: tank}\n", "ego.model: expected 'paper' or 'bicycle'"),
     ("name: x\nnetwork: roundabout\ncontroller: {type: pid}\n", "controller.type: unknown controller 'pid' (registered: 'mpc', 'mpc_slsqp', 'policy')"),
     ("name: x\nnetwork: roundabout\ntarget: {route: []}\n", "target.route: must be 'random' or a non-empty list"),
@@ -138,3 +138,141 @@ def test_path_overrides_are_relative_to_the_current_folder(tmp_path, monkeypatch
     assert s.network == str(tmp_path / "nets" / "a.net.xml")
     assert s.output.dir == str(tmp_path / "out" / "run1")
     assert load_scenario(p, {"network": "sumo:DRT"}).network == "sumo:DRT"
+
+
+# ------------------------------------------------------------------ ranges (issue 12 item 4)
+
+def config_fields():
+    """(dotted key, config class, field name, type) of every scalar-or-list field a scenario has,
+    registry sections included (controller.*, perception.*, sensors.*, ego.paper/bicycle)."""
+    import dataclasses
+    import typing
+
+    from cosim import registry
+    from cosim.scenario import Scenario
+
+    out = []
+
+    def walk(cls, prefix):
+        hints = typing.get_type_hints(cls)
+        for f in dataclasses.fields(cls):
+            if not f.init or f.name in ("source", "label", "sections"):
+                continue
+            tp = hints[f.name]
+            if dataclasses.is_dataclass(tp):
+                walk(tp, f"{prefix}{f.name}.")
+            elif typing.get_origin(tp) is tuple and dataclasses.is_dataclass(typing.get_args(tp)[0]):
+                walk(typing.get_args(tp)[0], f"{prefix}{f.name}[].")
+            else:
+                out.append((f"{prefix}{f.name}", cls, f.name, tp, f.default))
+
+    walk(Scenario, "")
+    for kind, prefix in (("controller", "controller."), ("perception", "perception."), ("sensor", "sensors.")):
+        for name, cls in registry.sections(kind).items():
+            walk(cls, f"{prefix}{name}.")
+    return out
+
+
+def _is_numeric(tp) -> bool:
+    import typing
+
+    if typing.get_origin(tp) is tuple:
+        tp = typing.get_args(tp)[0]
+    return tp in (int, float)
+
+
+def test_every_numeric_field_has_a_documented_range_that_holds_its_default():
+    from cosim.scenario import field_range
+
+    text = (REPO / "docs" / "scenarios.md").read_text()
+    table = text.split("## Ranges", 1)[1]
+    numeric = [row for row in config_fields() if _is_numeric(row[3])]
+    assert len(numeric) > 100
+    problems = []
+    for dotted, cls, name, tp, default in numeric:
+        rng = field_range(cls, name)
+        if rng is None:
+            problems.append(f"{dotted}: no range (add it to cosim.scenario.FIELD_RANGES)")
+            continue
+        for value in (default if isinstance(default, tuple) else (default,)):
+            if isinstance(value, (int, float)) and value not in rng:
+                problems.append(f"{dotted}: default {value} outside {rng}")
+        if f"| `{dotted}` | `{rng}` |" not in table:
+            problems.append(f"docs/scenarios.md: no row | `{dotted}` | `{rng}` |")
+    assert not problems, "\n".join(problems)
+
+
+def _outside(rng, integer: bool):
+    values = []
+    for bound, is_open, step in ((rng.lo, rng.lo_open, -1), (rng.hi, rng.hi_open, 1)):
+        if integer:
+            values.append(int(bound) + step if not is_open else int(bound))
+        else:
+            values.append(bound if is_open else bound + step * max(1e-6, abs(bound) * 1e-6))
+    return values
+
+
+def test_values_just_outside_every_range_are_rejected_naming_the_field():
+    import typing
+
+    from cosim.scenario import apply_overrides, field_range
+
+    checked = 0
+    for dotted, cls, name, tp, _default in config_fields():
+        if not _is_numeric(tp):
+            continue
+        rng = field_range(cls, name)
+        is_list = typing.get_origin(tp) is tuple
+        integer = (typing.get_args(tp)[0] if is_list else tp) is int
+        for value in _outside(rng, integer):
+            shown = [value, value] if is_list else value
+            if "[]." in dotted:  # a field of a list entry: target.brakes[].at_s
+                head, field = dotted.split("[].")
+                data = apply_overrides({"name": "x", "network": "roundabout"}, {head: [{"at_s": 1.0, field: shown}]})
+                where = f"{head}[0].{field}"
+            else:
+                data = apply_overrides({"name": "x", "network": "roundabout"}, {dotted: shown})
+                where = dotted
+            with pytest.raises(ScenarioError) as info:
+                scenario_from_dict(data)
+            assert f"{where}: must be in {rng}" in str(info.value), (dotted, value, str(info.value))
+            checked += 1
+    assert checked > 200
+
+
+@pytest.mark.parametrize("step, ok", [(0.1, True), (0.05, True), (0.001, True), (0.033, True),
+                                      (0.0333, False), (0.0125, False), (1 / 30, False)])
+def test_step_must_be_whole_milliseconds(step, ok):
+    """SUMO's clock counts milliseconds: 0.0333 s would run SUMO at 0.033 s while cosim counted 0.0333."""
+    data = {"name": "x", "network": "roundabout", "step_s": step}
+    if ok:
+        assert scenario_from_dict(data).step_s == step
+    else:
+        with pytest.raises(ScenarioError, match="step_s: must be a whole number of milliseconds"):
+            scenario_from_dict(data)
+
+
+def test_duplicated_keys_name_both_lines_and_bombs_are_bounded(tmp_path):
+    path = write(tmp_path, "name: x\nnetwork: roundabout\nseed: 1\nduration_s: 5\nseed: 2\n")
+    with pytest.raises(ScenarioError, match=r"s.yaml \(line 5\): key 'seed' is written twice \(lines 3 and 5\); keep one"):
+        load_scenario(path)
+    bomb = "a: &a [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n" + "".join(
+        f"{n}: &{n} [{', '.join(['*' + p] * 10)}]\n" for p, n in zip("abcdefg", "bcdefgh"))
+    path = write(tmp_path, bomb + "name: x\nnetwork: roundabout\nseed: *h\n")  # 10^8 values in 300 bytes
+    with pytest.raises(ScenarioError, match="alias bomb") as info:
+        load_scenario(path)
+    assert len(str(info.value)) < 300
+    # Aliases within the bound still work, and the value is never formatted whole into a message.
+    path = write(tmp_path, "name: x\nnetwork: roundabout\nseed: [&x [1, 2, 3], *x, *x, *x]\n")
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    assert "seed: expected an integer, got [[1, 2, 3], [1, 2, 3], [1, 2, 3], [1, 2, 3]]" in str(info.value)
+    long = write(tmp_path, "name: x\nnetwork: roundabout\nseed: [" + ", ".join(["12345"] * 5000) + "]\n")
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(long)
+    assert len(str(info.value)) < 300 and "..." in str(info.value)
+
+
+def test_a_network_override_names_what_ran():
+    s = load_scenario(REPO / "scenarios" / "roundabout.yaml", ["network=sumo:grid6"])
+    assert s.name == "roundabout" and s.title == "roundabout-grid6" and "label" not in s.to_dict()

@@ -27,7 +27,10 @@ def test_camera_frames_and_video_in_the_episode(tmp_path, scenario_dict):
     reader = imageio_ffmpeg.read_frames(str(tmp_path / "out" / "video.mp4"))
     meta = next(reader)
     n = sum(1 for _ in reader)
-    assert n == len(result.log["frame"]) and meta["size"][1] == 352
+    from cosim.render.video import MAP_MIN_PANEL_PX
+
+    # camera beside the map panel: as tall as the taller of the two (the panel is at least MAP_MIN_PANEL_PX)
+    assert n == len(result.log["frame"]) and meta["size"][1] == max(352, MAP_MIN_PANEL_PX)
     assert result.timings["render_ms_median"] > 0
 
 
@@ -36,8 +39,8 @@ def test_render_command_writes_rgb_and_depth(tmp_path):
                            "--at", "4.0", "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == ["roundabout_t004.00s_depth_colormap.png", "roundabout_t004.00s_depth_m.npy",
-                     "roundabout_t004.00s_rgb.png"]
+    assert names == ["cosim-output.json", "roundabout_t004.00s_depth_colormap.png",  # + the folder's marker
+                     "roundabout_t004.00s_depth_m.npy", "roundabout_t004.00s_rgb.png"]
     depth = np.load(tmp_path / "roundabout_t004.00s_depth_m.npy")
     assert depth.shape == (352, 1200) and depth.dtype == np.float32
     # the bottom row sees the flat road 2.3 m below the camera: z = h * fy / (v + 0.5 - cy)

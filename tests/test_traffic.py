@@ -1,6 +1,8 @@
 """The libsumo adapter, on real SUMO."""
 
 import math
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -134,11 +136,79 @@ def _next_light_states(traffic, n):
 
 
 def test_lights_turn_green_for_the_target_as_released(tmp_path):
-    forced, _ = make_traffic(tmp_path, network="grid", seed=0, target={"obey_red_lights": False})
+    # route_preference "none": the route this test was written for (it meets red lights).
+    forced, _ = make_traffic(tmp_path, network="grid", seed=0, target={"obey_red_lights": False, "route_preference": "none"})
     with forced:
         states = _next_light_states(forced, 1500)
     assert states and all(s in "Gg" for s in states)
-    obeying, _ = make_traffic(tmp_path, network="grid", seed=0, target={"obey_red_lights": True})
+    obeying, _ = make_traffic(tmp_path, network="grid", seed=0, target={"obey_red_lights": True, "route_preference": "none"})
     with obeying:
         states = _next_light_states(obeying, 1500)
     assert any(s in "rRyY" for s in states)  # the same route meets red lights when they are not forced
+
+
+# ------------------------------------------------------------------------------ random route choice
+
+def _first_route(network, seed, **target):
+    s = scenario_from_dict({"name": "t", "network": network, "seed": seed, "target": target})
+    traffic = Traffic(s, resolve_network(network).path, Path(tempfile.mkdtemp()) / "sumo.log")
+    with traffic:
+        return list(traffic._route)
+
+
+def test_random_routes_prefer_roundabouts_then_intersections_deterministically():
+    from cosim.networks import route_graph
+
+    for network in ("roundabout", "town"):
+        graph = route_graph(resolve_network(network).path)
+        chosen = [_first_route(network, seed) for seed in range(5)]
+        assert all(graph.roundabouts_entered(r) >= 1 for r in chosen), network
+        assert chosen[0] == _first_route(network, 0)  # the same seed, the same route
+        plain = [_first_route(network, seed, route_preference="none") for seed in range(5)]
+        assert any(graph.roundabouts_entered(r) == 0 for r in plain), network  # what it was before
+    graph = route_graph(resolve_network("grid").path)
+
+    def per_km(route):
+        return graph.junctions_crossed(route) / sum(graph.lengths[e] for e in route) * 1000
+
+    for seed in range(3):
+        best = _first_route("grid", seed, route_preference="junctions")
+        assert per_km(best) >= per_km(_first_route("grid", seed, route_preference="none")) - 1e-9
+        assert sum(graph.lengths[e] for e in best[1:]) >= 300.0  # target.min_route_m
+
+
+def test_one_way_network_route_runs_to_its_border(tmp_path):
+    """Three one-way 200 m edges in a row: no cycle, so random routes use every edge and end."""
+    from netbuild import build_net
+
+    nodes = "".join(f'<node id="n{i}" x="{200 * i}" y="0"/>' for i in range(4))
+    edges = "".join(f'<edge id="e{i}" from="n{i}" to="n{i + 1}" numLanes="1" speed="13.89"/>' for i in range(3))
+    net = build_net(tmp_path, "chain", nodes, edges)
+    for seed in range(3):
+        s = scenario_from_dict({"name": "t", "network": str(net), "seed": seed, "duration_s": 200.0})
+        with Traffic(s, net, tmp_path / "l.log") as traffic:
+            roads = []
+            for _ in range(1500):
+                traffic.mirror_ego(traffic.ego_start)
+                traffic.step()
+                if traffic.status.state != "running":
+                    break
+                roads.append(traffic._ts.vehicle.getRoadID(TARGET_ID))
+            assert traffic.status.state == "target_arrived"  # at the border: nothing to extend to
+            assert [r for r in roads if not r.startswith(":")][-1] == "e2"
+    # No route reaches min_route_m: the longest one found is driven, from the first edge.
+    for seed in range(3):
+        s = scenario_from_dict({"name": "t", "network": str(net), "seed": seed, "target": {"min_route_m": 5000.0}})
+        with Traffic(s, net, tmp_path / "l.log") as traffic:
+            assert traffic._route == ["e0", "e1", "e2"]
+
+
+def test_route_choice_fields_are_validated():
+    from cosim.errors import ScenarioError
+
+    with pytest.raises(ScenarioError, match=r"target\.min_route_m: must be"):
+        scenario_from_dict({"name": "t", "network": "roundabout", "target": {"min_route_m": 0}})
+    with pytest.raises(ScenarioError, match=r"target\.route_candidates: must be"):
+        scenario_from_dict({"name": "t", "network": "roundabout", "target": {"route_candidates": 0}})
+    with pytest.raises(ScenarioError, match="target.route_preference"):
+        scenario_from_dict({"name": "t", "network": "roundabout", "target": {"route_preference": "scenic"}})

@@ -12,7 +12,6 @@ from __future__ import annotations
 import json
 import os
 import platform
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -38,9 +37,9 @@ def run_batch_cli(args) -> int:
 
     Prints one JSON line; exit 0 if every episode succeeded, 1 if any failed (bad input raises: exit 2).
     """
-    suite = load_suite(args.suite)
+    suite = load_suite(args.suite, max_episodes=getattr(args, "max_episodes", None))
     result = run_suite(suite, args.out, workers=args.workers, backend=args.backend,
-                       ray_address=args.ray_address, progress=not args.no_progress and sys.stderr.isatty())
+                       ray_address=args.ray_address, progress=not args.no_progress, announce=True)
     print(json.dumps({"suite": suite.name, "episodes": result.n_episodes, "failed": result.n_failed,
                       "run": result.n_run, "skipped": result.n_skipped, "wall_s": result.wall_s,
                       "episodes_wall_s": result.episodes_wall_s,

@@ -50,30 +50,40 @@ def default_out_dir(suite: Suite) -> Path:
 
 
 def run_suite(suite: Suite, out_dir: Optional[str | Path] = None, workers: int = 1, backend: str = "local",
-              ray_address: Optional[str] = None, progress: bool = False) -> BatchResult:
-    """Run every episode not already finished (failed ones run again); see docs/batch.md."""
+              ray_address: Optional[str] = None, progress: bool = False, kind: str = "batch",
+              announce: bool = False) -> BatchResult:
+    """Run every episode not already finished (failed ones run again); see docs/batch.md.
+
+    The output folder follows cosim.outputs: new, empty, or an earlier `kind` output of cosim's
+    (`kind` is 'batch', or 'collect' for a dataset folder); anything else is refused."""
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise UserError(f"--workers must be an integer >= 1, got {workers!r}")
     if backend not in BACKENDS:
         raise UserError(f"--backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
     if backend == "ray":
-        from .ray_backend import import_ray
+        from .ray_backend import connect_timeout_s, import_ray, wait_for_address
 
         import_ray()  # fail with the install hint before anything is written
-    out = Path(out_dir) if out_dir is not None else default_out_dir(suite)
-    out = out.resolve()
+        if ray_address:
+            wait_for_address(ray_address, connect_timeout_s())
+    from ..outputs import open_folder
+
+    out = open_folder(Path(out_dir) if out_dir is not None else default_out_dir(suite), kind)
     episodes_dir, results_dir = out / "episodes", out / "results"
-    episodes_dir.mkdir(parents=True, exist_ok=True)
-    results_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        episodes_dir.mkdir(exist_ok=True)
+        results_dir.mkdir(exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{out}: cannot write the batch folder ({exc.strerror})") from None
     lock = _lock(out)
     try:
-        return _run_locked(suite, out, workers, backend, ray_address, progress)
+        return _run_locked(suite, out, workers, backend, ray_address, progress, announce)
     finally:
         lock.close()
 
 
 def _run_locked(suite: Suite, out: Path, workers: int, backend: str, ray_address: Optional[str],
-                progress: bool) -> BatchResult:
+                progress: bool, announce: bool = False) -> BatchResult:
     episodes_dir, results_dir = out / "episodes", out / "results"
     _remove_leftovers(out)
     _write_text(out / "suite.yaml", yaml.safe_dump(suite.raw, sort_keys=False))
@@ -82,6 +92,10 @@ def _run_locked(suite: Suite, out: Path, workers: int, backend: str, ray_address
     by_id = {spec.episode_id: spec for spec in todo}
     tasks = [EpisodeTask(spec.episode_id, spec.scenario, str(episodes_dir / spec.episode_id)) for spec in todo]
     n_skipped = len(suite.episodes) - len(todo)
+    if announce:  # before anything starts: how much there is (suite.DEFAULT_MAX_EPISODES bounds it)
+        print(f"cosim batch: {suite.name}: {len(suite.episodes)} episodes, {n_skipped} done already, "
+              f"{len(todo)} to run on {workers} {backend} worker{'s' if workers > 1 else ''}; {out}",
+              file=sys.stderr, flush=True)
 
     bar = _progress(len(suite.episodes), n_skipped, suite.name, progress)
     failed_now = 0
@@ -166,10 +180,9 @@ def _lock(out: Path):
 
 
 def _progress(total: int, initial: int, name: str, enabled: bool):
-    from tqdm import tqdm
+    from ..progress import Progress  # a bar on a terminal, a line every few seconds otherwise
 
-    return tqdm(total=total, initial=initial, desc=name, unit="ep", file=sys.stderr, disable=not enabled,
-                dynamic_ncols=True, smoothing=0.1)
+    return Progress(total, name, "episodes", enabled=enabled, initial=initial, stream=sys.stderr)
 
 
 def _write_text(path: Path, text: str) -> None:

@@ -12,11 +12,14 @@ from collections import deque
 from pathlib import Path
 from typing import Iterable, Optional
 
-from ..errors import DependencyMissing
+from ..errors import DependencyMissing, UserError
 from .local_pool import OnOutcome, patched_environ
 from .worker import FAULT_ENV, THREAD_ENV, EpisodeTask, run_task
 
 _POLL_S = 0.5
+# How long `--ray-address` may take to answer before the batch gives up (exit 2, naming the address);
+# the environment variable COSIM_RAY_CONNECT_TIMEOUT_S overrides it. docs/batch.md.
+RAY_CONNECT_TIMEOUT_S = 30.0
 
 
 def import_ray():
@@ -70,12 +73,71 @@ def _init(ray, address: Optional[str], workers: int) -> None:
     package_root = str(Path(__file__).resolve().parents[2])
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, os.environ.get("PYTHONPATH", "")) if p)
     if address:
-        ray.init(address=address, runtime_env={"env_vars": env}, log_to_driver=False, configure_logging=False)
+        timeout_s = connect_timeout_s()
+        wait_for_address(address, timeout_s)
+        _init_with_timeout(ray, address, timeout_s, address=address, runtime_env={"env_vars": env},
+                           log_to_driver=False, configure_logging=False)
         return
     # A local Ray's raylet inherits this process's environment and passes it to its workers; that is
     # seconds faster than a runtime_env, which needs Ray's runtime-env agent for every new worker.
     with patched_environ(env):
         ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False, configure_logging=False)
+
+
+def connect_timeout_s() -> float:
+    raw = os.environ.get("COSIM_RAY_CONNECT_TIMEOUT_S")
+    try:
+        return float(raw) if raw else RAY_CONNECT_TIMEOUT_S
+    except ValueError:
+        raise UserError(f"COSIM_RAY_CONNECT_TIMEOUT_S: expected seconds, got {raw!r}") from None
+
+
+def wait_for_address(address: str, timeout_s: float) -> None:
+    """Until `timeout_s` has passed, try to open a TCP connection to the Ray head at `address`
+    (host:port or ray://host:port; 'auto' is left to Ray). Ray itself would retry for ever."""
+    import socket
+
+    target = address.removeprefix("ray://")
+    host, sep, port = target.rpartition(":")
+    if address == "auto" or not sep or not port.isdigit():
+        return
+    deadline = time.monotonic() + timeout_s
+    last = "no answer"
+    while True:
+        left = deadline - time.monotonic()
+        try:
+            with socket.create_connection((host.strip("[]") or "127.0.0.1", int(port)), timeout=max(0.1, min(2.0, left))):
+                return
+        except OSError as exc:
+            last = exc.strerror or type(exc).__name__
+        if time.monotonic() + 0.5 > deadline:
+            raise UserError(f"--ray-address {address}: no Ray cluster answered within {timeout_s:g} s ({last}); "
+                            "check the address (the head's GCS port, default 6379) or use --backend local")
+        time.sleep(0.5)
+
+
+def _init_with_timeout(ray, address: str, timeout_s: float, **kwargs) -> None:
+    """ray.init, given up after timeout_s (an open port that is not a Ray head makes it wait for ever)."""
+    import threading
+
+    outcome: dict = {}
+
+    def connect() -> None:
+        try:
+            ray.init(**kwargs)
+            outcome["ok"] = True
+        except Exception as exc:  # ConnectionError and Ray's own
+            outcome["error"] = exc
+
+    thread = threading.Thread(target=connect, name="cosim-ray-init", daemon=True)
+    thread.start()
+    thread.join(timeout_s)
+    if "error" in outcome:
+        raise UserError(f"--ray-address {address}: cannot connect to Ray "
+                        f"({type(outcome['error']).__name__}: {str(outcome['error']).splitlines()[0][:200]})")
+    if "ok" not in outcome:
+        raise UserError(f"--ray-address {address}: Ray did not connect within {timeout_s:g} s; "
+                        "check the address or use --backend local")
 
 
 def _get(ray, ref, task: EpisodeTask, t0: float) -> dict:

@@ -132,7 +132,11 @@ def _episodes(table, out_dir: Path) -> _Table:
 # ------------------------------------------------------------------------------------------ figures
 
 def _figure_rc_vs_perturbation(ok, path: Path) -> Optional[Path]:
-    if ok.empty or "route_completion" not in ok:
+    """RC against perturbation level; only for a suite whose succeeded episodes have two levels or
+    more (one level is a single point on a meaningless axis)."""
+    levels = ok["perturbation_level"].nunique() if "perturbation_level" in ok else 0
+    if ok.empty or "route_completion" not in ok or levels < 2:
+        Path(path).unlink(missing_ok=True)  # a figure left by an earlier run of the folder
         return None
     from matplotlib.figure import Figure  # no pyplot: no global figure state in a library
 

@@ -28,15 +28,18 @@ from pathlib import Path
 from typing import Any, Mapping
 
 
-from ..errors import ScenarioError, UserError
-from ..scenario import (Scenario, apply_overrides, load_scenario, read_yaml_mapping, resolve_path_value,
-                        scenario_from_dict)
+from ..errors import ScenarioError, UserError, brief, brief_key
+from ..scenario import Scenario, apply_overrides, load_scenario, resolve_path_value, scenario_from_dict
+from ..yamlio import read_yaml_mapping
 
 SUITE_KEYS = ("name", "description", "base", "set", "matrix", "episodes", "timeout_s", "recycle_after")
 DEFAULT_TIMEOUT_S = 1800.0
 DEFAULT_RECYCLE_AFTER = 20
 _ID_READABLE_MAX = 60
 _MAX_ERRORS_SHOWN = 5
+# More episodes than this is more likely a mistake (a matrix key too many) than a plan: refused
+# before any is built, unless the caller raises the limit (`cosim batch --max-episodes N`).
+DEFAULT_MAX_EPISODES = 10_000
 
 
 @dataclass(frozen=True)
@@ -74,16 +77,19 @@ class Suite:
 
 # --------------------------------------------------------------------------------------------- loading
 
-def load_suite(path: str | Path) -> Suite:
+def load_suite(path: str | Path, max_episodes: int | None = None) -> Suite:
     """Read and expand a suite YAML; raises ScenarioError (exit 2) naming the key or the episode."""
     path = Path(path)
     data = read_yaml_mapping(path, "suite", f"suite keys ({', '.join(SUITE_KEYS)})")
     data.setdefault("name", path.stem)
-    return suite_from_dict(data, base_dir=path.parent, source=str(path))
+    return suite_from_dict(data, base_dir=path.parent, source=str(path), max_episodes=max_episodes)
 
 
-def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<suite>") -> Suite:
-    """Expand a suite mapping. Relative paths (base, networks, checkpoints) resolve against base_dir."""
+def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<suite>",
+                    max_episodes: int | None = None) -> Suite:
+    """Expand a suite mapping. Relative paths (base, networks, checkpoints) resolve against base_dir.
+
+    More than `max_episodes` (default DEFAULT_MAX_EPISODES) episodes: ScenarioError, before any is built."""
     base_dir = Path(base_dir)
     if not isinstance(data, Mapping):
         raise ScenarioError(f"{source}: expected a mapping of suite keys")
@@ -91,11 +97,12 @@ def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<s
         if key not in SUITE_KEYS:
             close = difflib.get_close_matches(str(key), SUITE_KEYS, n=1, cutoff=0.5)
             hint = f"; did you mean '{close[0]}'?" if close else f"; valid keys: {', '.join(SUITE_KEYS)}"
-            raise ScenarioError(f"{source}: {key}: unknown suite key{hint}")
+            raise ScenarioError(f"{source}: {brief_key(key)}: unknown suite key{hint}")
 
     name = data.get("name", "suite")
     if not isinstance(name, str) or not name or not _is_safe_name(name):
-        raise ScenarioError(f"{source}: name: must be a non-empty name of letters, digits, '.', '_' or '-', got {name!r}")
+        raise ScenarioError(f"{source}: name: must be a non-empty name of letters, digits, '.', '_' or '-' "
+                            f"(at most 100), got {brief(name)}")
     description = data.get("description", "")
     if not isinstance(description, str):
         raise ScenarioError(f"{source}: description: expected a string")
@@ -104,7 +111,7 @@ def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<s
         raise ScenarioError(f"{source}: timeout_s: must be > 0, got {timeout_s}")
     recycle_after = data.get("recycle_after", DEFAULT_RECYCLE_AFTER)
     if isinstance(recycle_after, bool) or not isinstance(recycle_after, int) or recycle_after < 1:
-        raise ScenarioError(f"{source}: recycle_after: must be an integer >= 1, got {recycle_after!r}")
+        raise ScenarioError(f"{source}: recycle_after: must be an integer >= 1, got {brief(recycle_after)}")
 
     if "base" not in data:
         raise ScenarioError(f"{source}: base: required key is missing (a scenario path or an inline scenario)")
@@ -118,11 +125,22 @@ def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<s
         base_path = None
         base_flat = _resolve_paths(_flatten(base, "base", source), base_dir)
     else:
-        raise ScenarioError(f"{source}: base: expected a scenario path or mapping, got {base!r}")
+        raise ScenarioError(f"{source}: base: expected a scenario path or mapping, got {brief(base)}")
 
+    for key in ("matrix", "episodes"):  # `matrix:` with nothing under it is more likely a slip than a plan
+        if key in data and data[key] is None:
+            raise ScenarioError(f"{source}: {key}: is empty; list values under it, or write `{key}: "
+                                f"{'{}' if key == 'matrix' else '[{}]'}` for none on purpose")
     common = _resolve_paths(_flatten(_mapping(data.get("set", {}), "set", source), "set", source), base_dir)
     matrix = _read_matrix(data.get("matrix", {}), base_dir, source)
     explicit = _read_explicit(data.get("episodes", None), base_dir, source)
+    limit = DEFAULT_MAX_EPISODES if max_episodes is None else max_episodes
+    count = len(explicit) * math.prod(len(values) for values in matrix.values())
+    if count > limit:
+        sizes = " × ".join([f"{len(explicit)} episodes"] * (len(explicit) > 1)
+                           + [f"{len(v)} {k}" for k, v in matrix.items()])
+        raise ScenarioError(f"{source}: {count} episodes ({sizes}), more than the limit of {limit}; "
+                            f"if that is what you mean, run it with --max-episodes {count}")
 
     varying: list[str] = []
     for group in [*explicit, *(g for values in matrix.values() for g in values)]:
@@ -130,6 +148,7 @@ def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<s
 
     combos = list(itertools.product(*matrix.values())) if matrix else [()]
     specs, errors, seen = [], [], {}
+    same_scenario: dict[str, EpisodeSpec] = {}  # config hash -> the first episode with it
     for entry_index, entry in enumerate(explicit):
         for combo in combos:
             overrides = dict(entry)
@@ -149,7 +168,12 @@ def suite_from_dict(data: Mapping, base_dir: str | Path = ".", source: str = "<s
             except UserError as exc:
                 errors.append(f"episode {eid} ({_label(overrides)}): {exc}")
                 continue
-            specs.append(EpisodeSpec(len(specs), eid, overrides, scenario, config_hash(scenario)))
+            spec = EpisodeSpec(len(specs), eid, overrides, scenario, config_hash(scenario))
+            twin = same_scenario.setdefault(spec.config_hash, spec)
+            if twin is not spec:
+                raise ScenarioError(f"{source}: episodes {twin.episode_id} ({twin.label}) and {eid} "
+                                    f"({spec.label}) are the same scenario; list it once")
+            specs.append(spec)
     if errors:
         more = f"; … and {len(errors) - _MAX_ERRORS_SHOWN} more" if len(errors) > _MAX_ERRORS_SHOWN else ""
         # One line, as every user error: the first few episodes' reasons, separated by semicolons.
@@ -168,12 +192,14 @@ def _build_scenario(base_path: Path | None, base_flat: dict, overrides: dict, so
 
 
 def _check_networks(specs: list[EpisodeSpec], source: str) -> None:
-    """Resolve every distinct network once and check explicit route edges, before anything runs.
+    """Resolve and read every distinct network once and check explicit route edges, before anything
+    runs: a corrupt network fails here, as `cosim run` fails, not in every episode.
 
-    Cheap: resolving builds nothing and edge ids come from one streaming pass over the .net.xml.
+    Reading is what an episode does first (RoadMap.from_net, cached): well under a second a network.
     """
     from ..errors import RouteError
     from ..networks import resolve_network
+    from ..roadmap import RoadMap
 
     paths: dict[str, Path] = {}
     edges: dict[Path, frozenset[str]] = {}
@@ -182,6 +208,7 @@ def _check_networks(specs: list[EpisodeSpec], source: str) -> None:
         if net not in paths:
             try:
                 paths[net] = resolve_network(net).path
+                RoadMap.from_net(paths[net])
             except UserError as exc:
                 raise type(exc)(f"{source}: episode {spec.episode_id}: {exc}") from None
         route = spec.scenario.target.route
@@ -195,7 +222,7 @@ def _check_networks(specs: list[EpisodeSpec], source: str) -> None:
                 near = difflib.get_close_matches(edge, sorted(edges[path]), n=1)
                 hint = f"; did you mean {near[0]!r}?" if near else ""
                 raise RouteError(f"{source}: episode {spec.episode_id} ({spec.label}): target.route[{i}]: "
-                                 f"edge {edge!r} is not in network {net}{hint}")
+                                 f"edge {brief(edge)} is not in network {net}{hint}")
 
 
 def _edge_ids(net_path: Path) -> frozenset[str]:
@@ -219,17 +246,18 @@ def _read_matrix(raw, base_dir: Path, source: str) -> dict[str, list]:
     matrix: dict[str, list] = {}
     for key, values in raw.items():
         if not isinstance(key, str) or not key:
-            raise ScenarioError(f"{source}: matrix: keys must be dotted scenario keys, got {key!r}")
+            raise ScenarioError(f"{source}: matrix: keys must be dotted scenario keys, got {brief(key)}")
         if not isinstance(values, list) or not values:
-            raise ScenarioError(f"{source}: matrix.{key}: expected a non-empty list of values, got {values!r}")
+            raise ScenarioError(f"{source}: matrix.{brief_key(key)}: expected a non-empty list of values, "
+                                f"got {brief(values)}")
         expanded = []
         for i, value in enumerate(values):
             # A mapping value sets several keys at once (e.g. a controller); it must not collide.
             flat = _flatten({key: value}, f"matrix.{key}[{i}]", source) if isinstance(value, Mapping) else {key: value}
             expanded.append(_resolve_paths(flat, base_dir))
-        canon = [_canonical(v) for v in expanded]
-        for i, c in enumerate(canon):
-            if canon.index(c) != i:
+        first: dict[str, int] = {}
+        for i, v in enumerate(expanded):
+            if first.setdefault(_canonical(v), i) != i:
                 raise ScenarioError(f"{source}: matrix.{key}: value {_compact(values[i])} is listed twice")
         matrix[key] = expanded
     return matrix
@@ -243,7 +271,7 @@ def _read_explicit(raw, base_dir: Path, source: str) -> list[dict]:
     out = []
     for i, entry in enumerate(raw):
         if not isinstance(entry, Mapping):
-            raise ScenarioError(f"{source}: episodes[{i}]: expected a mapping of scenario keys, got {entry!r}")
+            raise ScenarioError(f"{source}: episodes[{i}]: expected a mapping of scenario keys, got {brief(entry)}")
         out.append(_resolve_paths(_flatten(entry, f"episodes[{i}]", source), base_dir))
     return out
 
@@ -252,7 +280,7 @@ def _flatten(mapping: Mapping, where: str, source: str, prefix: str = "") -> dic
     out: dict[str, Any] = {}
     for key, value in mapping.items():
         if not isinstance(key, str) or not key:
-            raise ScenarioError(f"{source}: {where}: keys must be non-empty strings, got {key!r}")
+            raise ScenarioError(f"{source}: {where}: keys must be non-empty strings, got {brief(key)}")
         dotted = f"{prefix}{key}"
         if isinstance(value, Mapping) and value:
             out.update(_flatten(value, where, source, f"{dotted}."))
@@ -265,13 +293,13 @@ def _mapping(value, where: str, source: str) -> Mapping:
     if value is None:
         return {}
     if not isinstance(value, Mapping):
-        raise ScenarioError(f"{source}: {where}: expected a mapping, got {value!r}")
+        raise ScenarioError(f"{source}: {where}: expected a mapping, got {brief(value)}")
     return value
 
 
 def _number(value, where: str, source: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ScenarioError(f"{source}: {where}: expected a number, got {value!r}")
+        raise ScenarioError(f"{source}: {where}: expected a number, got {brief(value)}")
     return float(value)
 
 
@@ -325,4 +353,4 @@ def _label(overrides: Mapping) -> str:
 
 
 def _is_safe_name(name: str) -> bool:
-    return re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]*", name) is not None
+    return len(name) <= 100 and re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]*", name) is not None

@@ -1,11 +1,13 @@
-"""LTV-MPC toward the point d_safe behind the target (paper Sec. III-A), as a convex QP.
+"""LTV-MPC toward a point d_safe behind the target, as a convex QP.
 
-The released code solves the nonconvex single-shooting problem with SLSQP (~36 ms a solve). Here the
-ego dynamics and the heading-dependent reference point are linearised around the previous plan
-shifted by one step and rolled out from the current state; the QP is built once as a DPP cvxpy
-problem whose data sit in one packed Parameter, and each step only that Parameter changes before a
-Clarabel re-solve. Optional SQP iterations re-linearise around the new plan, with a backtracking
-line search on the nonlinear cost. docs/mpc.md has the formulation and the measured timings.
+Two references: "trail" (default), the point d_safe behind the target along the path it drove, and
+"paper" (Sec. III-A), the point w2 d_safe (h_ego + h_target) behind its centre. The released code
+solves the nonconvex single-shooting problem with SLSQP (~36 ms a solve). Here the ego dynamics and
+the (heading-dependent) reference point are linearised around the previous plan shifted by one step
+and rolled out from the current state; the QP is built once as a DPP cvxpy problem whose data sit in
+one packed Parameter, and each step only that Parameter changes before a Clarabel re-solve. Optional
+SQP iterations re-linearise around the new plan, with a backtracking line search on the nonlinear
+cost. docs/mpc.md has the formulation, the measured episodes and timings.
 """
 
 from __future__ import annotations
@@ -36,6 +38,18 @@ _STOP_TABLE_STEP_MPS = 1.0
 _STOP_TABLE_HORIZON_S = 60.0
 # Bearing error (rad) the no-plan fallback turns away in this many seconds.
 _FALLBACK_TURN_S = 1.0
+# Trail reference: the trail is seeded with the ego's position when the target is this close (the
+# ego starts behind it on its lane), restarted when the target jumps farther than _TRAIL_JUMP_M in one
+# step (a new episode without reset, a perception outlier), and trimmed to _TRAIL_KEEP_M of path.
+# The clearance term counts a target whose footprint comes within this much of the ego's side.
+_LANE_MARGIN_M = 0.5
+# With target_brake_mps2, the follow distance is this much beyond the gap the clearance term keeps,
+# so that steady following does not ride on the clearance's L1 kink.
+_FOLLOW_MARGIN_M = 1.5
+_TRAIL_SEED_MAX_M = 50.0
+_TRAIL_JUMP_M = 20.0
+_TRAIL_KEEP_M = 150.0
+_TRAIL_TANGENT_HALF_M = 0.75  # the reference yaw is the chord's direction over +-this much trail
 
 
 @dataclass(frozen=True)
@@ -59,11 +73,24 @@ class _Reference:
 
     target_xy: np.ndarray  # (H, 2)
     heading: np.ndarray  # (2,) unit vector of the target's heading
-    yaw: float  # target yaw unwrapped next to the ego's continuous yaw
+    yaw: np.ndarray  # (H,) yaw reference, unwrapped next to the ego's continuous yaw
     speed: np.ndarray  # (H,) predicted target speed, v_ref
     accel: float  # acceleration used in the prediction (0 for constant velocity)
     d_safe: np.ndarray  # (H,) L (1 + w1 v_ref)
-    min_gap: float  # centre distance the clearance term keeps: half of both lengths + clearance_m
+    half_size: tuple[float, float]  # the target's half length and half width
+    # Trail reference: the fixed points to follow and their distance to the predicted target (what
+    # the range term keeps). None for the paper's point, which moves with the ego's heading.
+    point_xy: np.ndarray | None = None
+    range_m: np.ndarray | None = None
+    speed_ref: np.ndarray | None = None  # (H,) the ego's speed reference (default: the target's speed)
+
+    @property
+    def range_target(self) -> np.ndarray:
+        return self.d_safe if self.range_m is None else self.range_m
+
+    @property
+    def ego_speed(self) -> np.ndarray:
+        return self.speed if self.speed_ref is None else self.speed_ref
 
 
 class MPCDiagnostics(Controller):
@@ -91,7 +118,8 @@ class MPCController(MPCDiagnostics):
     control is held for one simulation step and next time the plan is advanced by step_s.
     """
 
-    def __init__(self, model, config: MPCConfig = MPCConfig(), step_s: float = 0.1):
+    def __init__(self, model, config: MPCConfig = MPCConfig(), step_s: float = 0.1, width_m: float = 1.9):
+        """`width_m`: the ego's width (the clearance term's footprint; the models know only its length)."""
         if not step_s > 0:
             raise ValueError(f"step_s must be > 0, got {step_s}")
         import cvxpy as cp  # heavy: imported only when an MPC is built
@@ -104,6 +132,8 @@ class MPCController(MPCDiagnostics):
         self.dt = config.dt_s
         self.throttle_bounds = (float(model.throttle_bounds[0]), float(model.throttle_bounds[1]))
         self.gap_length_m = config.safe_distance_length_m or float(model.length_m)
+        self.half_size = (0.5 * float(model.length_m), 0.5 * float(width_m))
+        self._target_length_m = 4.7  # until a target is seen (follow_distance_m before the first solve)
         self.steer_rate_per_s = min(config.max_steer_rate_per_s, _model_steer_rate_limit(model))
         self._a_pattern, self._b_pattern = self._probe_pattern()
         self._split_throttle = self.throttle_bounds[0] < 0
@@ -121,10 +151,19 @@ class MPCController(MPCDiagnostics):
         self._plan: np.ndarray | None = None  # (H, 2) controls of the last accepted plan
         self._plan_age_s = 0.0  # simulation time consumed from that plan by fallbacks since it was made
         self._last_applied: np.ndarray | None = None  # (2,) the last command returned
+        self._trail = _Trail(self.config.trail_spacing_m)  # the target's recent path (trail reference)
 
-    def follow_distance_m(self, target_speed_mps: float) -> float:
-        """d_safe = L (1 + w1 v_ref): the centre gap the MPC aims for."""
-        return self.gap_length_m * (1.0 + self.config.safe_distance_gain_per_mps * target_speed_mps)
+    def follow_distance_m(self, target_speed_mps):
+        """The centre gap the MPC aims for: d_safe = L (1 + w1 v_ref), or, with target_brake_mps2 > 0,
+        the gap the clearance term keeps at equal speeds if that is longer (a brakeless ego needs
+        room to coast to a stop behind a braking target). Scalar or array."""
+        cfg = self.config
+        v = np.maximum(0.0, np.asarray(target_speed_mps, dtype=float))
+        d_safe = self.gap_length_m * (1.0 + cfg.safe_distance_gain_per_mps * v)
+        if cfg.target_brake_mps2 > 0:
+            in_line = self.half_size[0] + 0.5 * self._target_length_m + cfg.clearance_m
+            d_safe = np.maximum(d_safe, in_line + _FOLLOW_MARGIN_M + self._stopping_distance(v)[0] - v ** 2 / (2.0 * cfg.target_brake_mps2))
+        return float(d_safe) if d_safe.ndim == 0 else d_safe
 
     def is_dpp(self) -> bool:
         return bool(self._problem.is_dcp(dpp=True))
@@ -149,17 +188,23 @@ class MPCController(MPCDiagnostics):
         x0[3] = max(0.0, x0[3])
         target_length = float(target.length_m) if math.isfinite(target.length_m) and target.length_m > 0 \
             else float(self.model.length_m)
+        self._target_length_m = target_length
+        target_width = float(target.width_m) if math.isfinite(target.width_m) and target.width_m > 0 else 1.9
         accel = float(target.accel_mps2) if math.isfinite(target.accel_mps2) else 0.0
-        ref = self._reference(target_arr, float(x0[2]), target_length, accel)
+        if self.config.reference == "trail":
+            self._trail.add(target_arr, x0[:3])
         prev = self._previous_command(ego)
         cold = self._plan is None
         n_qp = max(self.config.sqp_iterations, self.config.cold_start_sqp_iterations if cold else 1)
-
         controls = self._initial_guess(prev)
+        ref = self._reference(target_arr, float(x0[2]), (target_length, target_width), accel)
+
         accepted = None  # (controls, states, status, cost)
         current_cost = math.inf
         solver_time, solver_iters, qp_solves, status = 0.0, 0, 0, ""
-        for iteration in range(n_qp):
+        iteration = -1
+        while iteration + 1 < n_qp:
+            iteration += 1
             xs = self._linearise_and_set(x0, controls, ref, prev)
             if xs is None:
                 status = "non-finite linearisation"
@@ -190,6 +235,11 @@ class MPCController(MPCDiagnostics):
                 # Real-time iteration: the first QP is always taken in full.
                 accepted = (u_qp, x_qp, status, qp_cost)
                 controls = u_qp
+                limit = self.config.relinearise_yaw_rad
+                if n_qp == 1 and limit > 0 and np.max(np.abs(x_qp[:, 2] - xs[:, 2])) > limit:
+                    # The plan turned far from where the model was linearised (fast, lagging: the
+                    # yaw-position coupling is then off and one QP swings from side to side).
+                    n_qp = max(2, self.config.cold_start_sqp_iterations)
                 if n_qp > 1:
                     current_cost = self._nonlinear_cost(self._rollout(x0, u_qp), u_qp, ref, prev)
                 continue
@@ -269,12 +319,43 @@ class MPCController(MPCDiagnostics):
         dist = np.where(beyond, self._stop_distances[-1] + slope * (speed - self._stop_speeds[-1]), dist)
         return dist, slope
 
-    def _target_stopping_distance(self, ref: _Reference) -> np.ndarray:
-        """As the ego would stop from the target's speed, or sooner if it is braking harder now."""
-        own, _ = self._stopping_distance(ref.speed)
-        if ref.accel < 0:
-            return np.minimum(own, ref.speed ** 2 / (2.0 * -ref.accel))
-        return own
+    def _clearance_terms(self, ego_xy: np.ndarray, ego_heading: np.ndarray, ref: _Reference):
+        """Per step: whether the clearance applies, the gap at which the footprints are clearance_m
+        apart, how far the target moves before it stops (braking at target_brake_mps2, or as the ego
+        would with 0; sooner if it is braking harder now), the gap now and the direction in which
+        moving the ego shrinks it.
+
+        Paper reference: in the frame of the ego's heading h, while the target is in the ego's lane
+        ahead (its footprint within the ego's half width plus _LANE_MARGIN_M sideways, not behind);
+        the target's motion counts along h, negative when it comes toward the ego (a U-turn), so that
+        the gap kept grows. Trail reference: the gap is the arc distance along the trail (the ego
+        drives it), from the ego's nearest trail point to the predicted target, always applied; a
+        target whose centre stops while it turns round shortens it as the ego comes on."""
+        cfg = self.config
+        if ref.point_xy is not None:
+            arc, tangent = self._trail.project(ego_xy, ref.heading)
+            travelled = (ref.target_xy - self._trail.current_xy) @ ref.heading
+            min_gap = self.half_size[0] + ref.half_size[0] + cfg.clearance_m
+            return (np.ones(len(ego_xy), dtype=bool), min_gap, self._target_stop(ref.speed, ref.accel),
+                    travelled - arc, tangent)
+        rel = ref.target_xy - ego_xy
+        ahead = np.sum(rel * ego_heading, axis=1)
+        side = ego_heading[:, 0] * rel[:, 1] - ego_heading[:, 1] * rel[:, 0]
+        cos = ego_heading @ ref.heading  # the target's heading in the ego's frame
+        sin = ego_heading[:, 0] * ref.heading[1] - ego_heading[:, 1] * ref.heading[0]
+        (ego_half_length, ego_half_width), (half_length, half_width) = self.half_size, ref.half_size
+        target_along = half_length * np.abs(cos) + half_width * np.abs(sin)
+        target_across = half_length * np.abs(sin) + half_width * np.abs(cos)
+        active = (np.abs(side) < ego_half_width + target_across + _LANE_MARGIN_M) & (ahead > -ego_half_length)
+        min_gap = ego_half_length + target_along + cfg.clearance_m
+        along = ref.speed * cos
+        return active, min_gap, np.sign(along) * self._target_stop(np.abs(along), ref.accel), ahead, ego_heading
+
+    def _target_stop(self, speed: np.ndarray, accel: float = 0.0) -> np.ndarray:
+        """The target's stopping distance from `speed` (see _clearance_terms)."""
+        brake = self.config.target_brake_mps2
+        own = speed ** 2 / (2.0 * brake) if brake > 0 else self._stopping_distance(speed)[0]
+        return np.minimum(own, speed ** 2 / (2.0 * -accel)) if accel < 0 else own
 
     def _build(self) -> None:
         """The QP, built once. Per solve only the packed parameter vector changes.
@@ -315,8 +396,8 @@ class MPCController(MPCDiagnostics):
         sizes = {"x0": 4, "prev_u": 2, **{f"c{i}": H for i in range(4)},
                  **{f"A{i}{j}": H for i, j in a_keys}, **{f"B{i}{m}": H for i, m in b_keys},
                  **{f"Bbrake{i}": H for i, _ in brake_keys},
-                 "ref_x": H, "ref_y": H, "ref_dx_dyaw": H, "ref_dy_dyaw": H,
-                 "los_x": H, "los_y": H, "los_offset": H, "clearance_rhs": H, "stop_slope": H, "yaw_ref": H, "v_ref": H, "yaw_bar": H}
+                 "pe_x": 2 * H, "pe_y": 2 * H, "pe_yaw": 2 * H, "pe_offset": 2 * H,
+                 "los_x": H, "los_y": H, "los_offset": H, "clear_x": H, "clear_y": H, "clearance_rhs": H, "stop_slope": H, "yaw_ref": H, "v_ref": H, "yaw_bar": H}
         self._slices: dict[str, slice] = {}
         start = 0
         for key, size in sizes.items():
@@ -360,12 +441,14 @@ class MPCController(MPCDiagnostics):
         inequalities += [v[1:] - p["v_ref"] - speed_error_bound, p["v_ref"] - v[1:] - speed_error_bound]
 
         # The point d_safe behind the target moves with the ego's heading (D uses it), linearised
-        # around the planned yaw: the QP sees that turning shifts its own reference. ref_x/ref_y
-        # hold r(yaw_bar) - dr/dyaw * yaw_bar, since a product of parameters is not DPP.
+        # around the planned yaw: the QP sees that turning shifts its own reference. The error
+        # p - r(yaw) is taken along two axes per step, each row scaled by the square root of its
+        # weight: x and y for the paper's point, along and across the trail for the trail's. So each
+        # row is pe_x x + pe_y y + pe_yaw yaw - pe_offset (products of parameters are not DPP).
         position_error = cp.Variable(2 * H, name="position_error")
-        equalities.append(position_error - cp.hstack([
-            px[1:] - p["ref_x"] - cp.multiply(p["ref_dx_dyaw"], yaw[1:]),
-            py[1:] - p["ref_y"] - cp.multiply(p["ref_dy_dyaw"], yaw[1:])]))
+        equalities.append(position_error - (
+            cp.multiply(p["pe_x"], cp.hstack([px[1:], px[1:]])) + cp.multiply(p["pe_y"], cp.hstack([py[1:], py[1:]]))
+            + cp.multiply(p["pe_yaw"], cp.hstack([yaw[1:], yaw[1:]])) - p["pe_offset"]))
         # sum_k w (s_k - r_k)^2 = w s'Ms - 2 w r's + w r'r: the quadratic part on the Variable, the
         # linear part in `linear_cost`, the constant r'r added back in numpy (_cost_constant).
         # Dense matrices: cvxpy re-evaluates the objective after every solve and dense is faster there.
@@ -378,7 +461,7 @@ class MPCController(MPCDiagnostics):
             + 2 * cfg.yaw_weight * (p["yaw_ref"] @ yaw[1:])
             + 2 * cfg.steer_rate_weight * (p["prev_u"][1] * steer[0])
             + 2 * cfg.throttle_rate_weight * (p["prev_u"][0] * accel_like[0]), (1,), order="C"))
-        cost = (cfg.position_weight * cp.sum_squares(position_error)
+        cost = (cp.sum_squares(position_error)
                 + cfg.yaw_weight * cp.quad_form(yaw, future)
                 + cfg.velocity_weight * cp.sum(speed_error_bound)
                 + cfg.steer_rate_weight * cp.quad_form(steer, rate_form)
@@ -397,13 +480,17 @@ class MPCController(MPCDiagnostics):
             equalities.append(range_error - (along_los - p["los_offset"]))
             cost = cost + cfg.range_weight * cp.sum_squares(range_error)
         if cfg.clearance_weight > 0:
-            # gap_k >= min_gap + s_stop(v_k) - s_stop(v_ref,k): the centres stay half of both lengths
-            # plus clearance_m apart even if both then stop the way the ego can. Along the planned line
-            # of sight (convex inner approximation of staying outside a disc); s_stop linearised around
-            # the planned speed. Soft with an exact L1 penalty: without a brake it cannot always hold.
+            # While the target is in the ego's lane ahead (at the planned pose), the gap along the
+            # planned heading h_k, h_k.(p_target,k - p_k) >= min_gap_k + s_stop(v_k) - s_target,k: the
+            # footprints stay clearance_m apart even if both then stop, the ego the way it can, the
+            # target at target_brake_mps2 from its speed along h_k. Along the heading, not the line of
+            # sight: a brakeless ego could otherwise gain gap by steering off its path. s_stop is
+            # linearised around the planned speed; steps with the target out of the lane get zero
+            # rows. Soft with an exact L1 penalty: without a brake it cannot always hold.
             clearance_slack = cp.Variable(H, name="clearance_slack")
-            inequalities += [p["clearance_rhs"] + along_los + cp.multiply(p["stop_slope"], v[1:]) - clearance_slack,
-                             -clearance_slack]
+            along_heading = cp.multiply(p["clear_x"], px[1:]) + cp.multiply(p["clear_y"], py[1:])
+            inequalities += [p["clearance_rhs"] + along_heading + cp.multiply(p["stop_slope"], v[1:])
+                             - clearance_slack, -clearance_slack]
             cost = cost + cfg.clearance_weight * cp.sum(clearance_slack)
         self._problem = cp.Problem(cp.Minimize(cost), [cp.hstack(equalities) == 0, cp.hstack(inequalities) <= 0])
         if not self._problem.is_dcp(dpp=True):
@@ -414,10 +501,11 @@ class MPCController(MPCDiagnostics):
 
     # --------------------------------------------------------------------------------- each step
 
-    def _reference(self, target_arr: np.ndarray, ego_yaw: float, target_length_m: float,
+    def _reference(self, target_arr: np.ndarray, ego_yaw: float, target_size_m: tuple[float, float],
                    target_accel_mps2: float) -> _Reference:
         """Target prediction along its current heading: constant speed (released code), or with
-        config.target_prediction = "constant_acceleration" its reported acceleration until it stops."""
+        config.target_prediction = "constant_acceleration" its reported acceleration until it stops.
+        With the trail reference, the points d_safe behind the predicted target along its trail."""
         tx, ty, tyaw, tv = target_arr
         tv = max(0.0, float(tv))
         accel = target_accel_mps2 if self.config.target_prediction == "constant_acceleration" else 0.0
@@ -429,11 +517,23 @@ class MPCController(MPCDiagnostics):
         else:
             travelled = tv * times + 0.5 * accel * times ** 2
         speed = np.maximum(0.0, tv + accel * times)
-        return _Reference(
-            target_xy=np.array([tx, ty]) + travelled[:, None] * heading, heading=heading,
-            yaw=unwrap_near(float(tyaw), ego_yaw),  # no 2*pi jumps in the yaw error
-            speed=speed, accel=accel, d_safe=self.gap_length_m * (1.0 + self.config.safe_distance_gain_per_mps * speed),
-            min_gap=0.5 * (float(self.model.length_m) + target_length_m) + self.config.clearance_m)
+        d_safe = self.follow_distance_m(speed)
+        target_xy = np.array([tx, ty]) + travelled[:, None] * heading
+        half_size = (0.5 * target_size_m[0], 0.5 * target_size_m[1])
+        target_yaw = unwrap_near(float(tyaw), ego_yaw)  # no 2*pi jumps in the yaw error
+        if self.config.reference == "paper":
+            return _Reference(target_xy=target_xy, heading=heading, yaw=np.full(self.horizon, target_yaw),
+                              speed=speed, accel=accel, d_safe=d_safe, half_size=half_size)
+        # Beyond the trail's end (d_safe shorter than the predicted travel) it goes on straight ahead.
+        points, yaws, trail_speed = self._trail.points_behind(travelled - d_safe, heading, float(tyaw))
+        yaws = np.array([unwrap_near(float(y), ego_yaw) for y in yaws])
+        # The ego is to drive no faster than the target drove where the ego will be (so it does not
+        # take a bend faster than the target did) nor than the target's speed now (to keep the gap).
+        speed_ref = np.where(np.isnan(trail_speed), speed, np.minimum(trail_speed, speed))
+        return _Reference(target_xy=target_xy, heading=heading, yaw=yaws, speed=speed, accel=accel,
+                          speed_ref=speed_ref,
+                          d_safe=d_safe, half_size=half_size, point_xy=points,
+                          range_m=np.linalg.norm(target_xy - points, axis=1))
 
     def _previous_command(self, ego: EgoState) -> np.ndarray:
         """Throttle and steer in force now: the last command, else the wheel angle the state reports."""
@@ -501,10 +601,13 @@ class MPCController(MPCDiagnostics):
 
         yaw_bar = xs[1:, 2]
         ego_heading = np.stack([np.cos(yaw_bar), np.sin(yaw_bar)], axis=1)
-        blend = cfg.heading_blend * ref.d_safe[:, None]
-        # r(yaw) = p_target - w2 d_safe (h_ego(yaw) + h_ref) ~ r(yaw_bar) + dr/dyaw (yaw - yaw_bar)
-        ref_xy = ref.target_xy - blend * (ego_heading + ref.heading)
-        dref_dyaw = blend * np.stack([ego_heading[:, 1], -ego_heading[:, 0]], axis=1)
+        if ref.point_xy is None:
+            blend = cfg.heading_blend * ref.d_safe[:, None]
+            # r(yaw) = p_target - w2 d_safe (h_ego(yaw) + h_ref) ~ r(yaw_bar) + dr/dyaw (yaw - yaw_bar)
+            ref_xy = ref.target_xy - blend * (ego_heading + ref.heading)
+            dref_dyaw = blend * np.stack([ego_heading[:, 1], -ego_heading[:, 0]], axis=1)
+        else:  # trail points do not move with the ego
+            ref_xy, dref_dyaw = ref.point_xy, np.zeros((H, 2))
         ref_at_zero_yaw = ref_xy - dref_dyaw * yaw_bar[:, None]
         los = ref.target_xy - xs[1:, 0:2]
         los_norm = np.linalg.norm(los, axis=1, keepdims=True)
@@ -522,25 +625,44 @@ class MPCController(MPCDiagnostics):
             put(f"B{i}{m}", b_vals[:, i, m])
             if self._split_throttle and m == 0:
                 put(f"Bbrake{i}", brake_vals[:, i])
-        put("ref_x", ref_at_zero_yaw[:, 0])
-        put("ref_y", ref_at_zero_yaw[:, 1])
-        put("ref_dx_dyaw", dref_dyaw[:, 0])
-        put("ref_dy_dyaw", dref_dyaw[:, 1])
+        axes, scale = self._error_axes(ref)  # (H, 2, 2) unit axes per step, (2,) sqrt weights
+        rows = axes * scale[None, :, None]  # row i of step k: scale_i * axis_i
+        put("pe_x", rows[:, :, 0].T.ravel())
+        put("pe_y", rows[:, :, 1].T.ravel())
+        put("pe_yaw", -np.einsum("kij,kj->ik", rows, dref_dyaw).ravel())
+        put("pe_offset", np.einsum("kij,kj->ik", rows, ref_at_zero_yaw).ravel())
         put("los_x", los_unit[:, 0])
         put("los_y", los_unit[:, 1])
         along_target = np.sum(los_unit * ref.target_xy, axis=1)
-        put("los_offset", along_target - ref.d_safe)
+        put("los_offset", along_target - ref.range_target)
         stop_bar, stop_slope = self._stopping_distance(xs[1:, 3])
-        stop_target = self._target_stopping_distance(ref)
-        put("clearance_rhs", ref.min_gap - along_target - stop_target + stop_bar - stop_slope * xs[1:, 3])
-        put("stop_slope", stop_slope)
-        put("yaw_ref", np.full(H, ref.yaw))
-        put("v_ref", ref.speed)
+        active, min_gap, stop_target, gap, direction = self._clearance_terms(xs[1:, 0:2], ego_heading, ref)
+        # gap(p) ~ gap(p_bar) + direction.(p_target - p) - direction.(p_target - p_bar), linear in p
+        rhs = (min_gap - gap - np.sum(direction * xs[1:, 0:2], axis=1) - stop_target
+               + stop_bar - stop_slope * xs[1:, 3])
+        put("clear_x", np.where(active, direction[:, 0], 0.0))
+        put("clear_y", np.where(active, direction[:, 1], 0.0))
+        put("clearance_rhs", np.where(active, rhs, -1.0))
+        put("stop_slope", np.where(active, stop_slope, 0.0))
+        put("yaw_ref", ref.yaw)
+        put("v_ref", ref.ego_speed)
         put("yaw_bar", yaw_bar)
         self._theta.value = self._theta_value.copy()
-        self._cost_constant = (cfg.yaw_weight * H * ref.yaw ** 2
+        self._cost_constant = (cfg.yaw_weight * float(np.sum(ref.yaw ** 2))
                                + cfg.steer_rate_weight * prev[1] ** 2 + cfg.throttle_rate_weight * prev_rate[0] ** 2)
         return xs
+
+    def _error_axes(self, ref: _Reference) -> tuple[np.ndarray, np.ndarray]:
+        """Axes the position error is weighted along, (H, 2, 2), and the square roots of the weights:
+        x and y with position_weight (paper); along the trail with position_weight and across it
+        with trail_lateral_weight (trail), so that weaving off the trail costs more than lagging."""
+        cfg = self.config
+        H = self.horizon
+        if ref.point_xy is None:
+            return np.tile(np.eye(2), (H, 1, 1)), np.sqrt([cfg.position_weight, cfg.position_weight])
+        along = np.stack([np.cos(ref.yaw), np.sin(ref.yaw)], axis=1)
+        across = np.stack([-along[:, 1], along[:, 0]], axis=1)
+        return np.stack([along, across], axis=1), np.sqrt([cfg.position_weight, cfg.trail_lateral_weight])
 
     def _accel_like(self, throttle):
         """Throttle in drive units: brake scaled by its nominal gain (what the throttle-rate cost sees)."""
@@ -560,15 +682,22 @@ class MPCController(MPCDiagnostics):
         cfg = self.config
         pos, yaw, v = xs[1:, 0:2], xs[1:, 2], xs[1:, 3]
         ego_heading = np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
-        point = ref.target_xy - cfg.heading_blend * ref.d_safe[:, None] * (ego_heading + ref.heading)
-        distance = np.linalg.norm(ref.target_xy - pos, axis=1)
+        if ref.point_xy is None:
+            point = ref.target_xy - cfg.heading_blend * ref.d_safe[:, None] * (ego_heading + ref.heading)
+        else:
+            point = ref.point_xy
+        los = ref.target_xy - pos
+        distance = np.linalg.norm(los, axis=1)
+        active, min_gap, stop_target, gap, _ = self._clearance_terms(pos, ego_heading, ref)
+        shortfall = min_gap + self._stopping_distance(v)[0] - stop_target - gap
         d_u = np.diff(np.vstack([prev, controls]), axis=0)
         d_u[:, 0] = np.diff(self._accel_like(np.r_[prev[0], controls[:, 0]]))
-        return float(cfg.position_weight * np.sum((pos - point) ** 2) + cfg.range_weight * np.sum((distance - ref.d_safe) ** 2)
-                     + cfg.clearance_weight * np.sum(np.maximum(
-                         0.0, ref.min_gap + self._stopping_distance(v)[0] - self._target_stopping_distance(ref) - distance))
+        axes, scale = self._error_axes(ref)
+        return float(np.sum((np.einsum("kij,kj->ki", axes, pos - point) * scale[None, :]) ** 2)
+                     + cfg.range_weight * np.sum((distance - ref.range_target) ** 2)
+                     + cfg.clearance_weight * np.sum(np.where(active, np.maximum(0.0, shortfall), 0.0))
                      + cfg.yaw_weight * np.sum((yaw - ref.yaw) ** 2)
-                     + cfg.velocity_weight * np.sum(np.abs(v - ref.speed))
+                     + cfg.velocity_weight * np.sum(np.abs(v - ref.ego_speed))
                      + cfg.steer_rate_weight * np.sum(d_u[:, 1] ** 2) + cfg.throttle_rate_weight * np.sum(d_u[:, 0] ** 2))
 
     def _line_search(self, x0, controls, u_qp, ref, prev, current_cost):
@@ -627,6 +756,98 @@ class MPCController(MPCDiagnostics):
         return result
 
 
+def _seed_path(ego_pose: np.ndarray, target_pose: np.ndarray, spacing_m: float) -> list[np.ndarray]:
+    """Before the target has driven anywhere: a cubic Hermite curve from the ego's pose to the
+    target's (the ego starts behind it on its lane, so on a curved lane this is close to the lane),
+    or the target's position alone when it is far or not ahead."""
+    ego_xy, target_xy = ego_pose[:2], target_pose[:2]
+    chord = target_xy - ego_xy
+    gap = float(np.linalg.norm(chord))
+    h0 = np.array([math.cos(ego_pose[2]), math.sin(ego_pose[2])])
+    h1 = np.array([math.cos(target_pose[2]), math.sin(target_pose[2])])
+    if not (1e-3 < gap <= _TRAIL_SEED_MAX_M) or float(chord @ h0) <= 0 or float(chord @ h1) <= 0:
+        return [target_xy.copy()]
+    t = np.linspace(0.0, 1.0, max(2, int(math.ceil(gap / spacing_m)) + 1))[:, None]
+    curve = ((2 * t ** 3 - 3 * t ** 2 + 1) * ego_xy + (t ** 3 - 2 * t ** 2 + t) * gap * h0
+             + (-2 * t ** 3 + 3 * t ** 2) * target_xy + (t ** 3 - t ** 2) * gap * h1)
+    return [p for p in curve]
+
+
+class _Trail:
+    """The target's recent path (x, y and its speed there), read at arc offsets from where it is now."""
+
+    def __init__(self, spacing_m: float):
+        self.spacing_m = float(spacing_m)
+        self._rows: list[np.ndarray] = []  # (x, y, v) every spacing_m or more
+        self._current: np.ndarray | None = None  # the target now, not yet spacing_m from the last row
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+    @property
+    def current_xy(self) -> np.ndarray:
+        return self._current[:2]
+
+    def add(self, target: np.ndarray, ego_pose: np.ndarray) -> None:
+        """Record the target's (x, y, yaw, v); the ego's (x, y, yaw) seeds a new trail."""
+        row = np.array([target[0], target[1], max(0.0, float(target[3]))], dtype=float)
+        last = self._rows[-1] if self._rows else None
+        step = np.inf if last is None else float(np.linalg.norm(row[:2] - last[:2]))
+        if step > _TRAIL_JUMP_M:
+            path = _seed_path(np.asarray(ego_pose, dtype=float), np.asarray(target[:3], dtype=float), self.spacing_m)
+            self._rows = [np.array([x, y, row[2]]) for x, y in path]
+        elif step >= self.spacing_m:
+            self._rows.append(row)
+            if len(self._rows) > 2 * _TRAIL_KEEP_M / self.spacing_m:
+                del self._rows[0]
+        self._current = row
+
+    def _polyline(self) -> tuple[np.ndarray, np.ndarray]:
+        rows = np.array(self._rows)
+        if self._current is not None and np.linalg.norm(self._current[:2] - rows[-1, :2]) > 1e-9:
+            rows = np.vstack([rows, self._current])
+        arc = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(rows[:, :2], axis=0), axis=1))]
+        return rows, arc - arc[-1]  # arc 0 at the target's current position
+
+    def points_behind(self, offsets_m: np.ndarray, heading: np.ndarray, yaw: float):
+        """Points at arc offsets from the target (negative: behind it on the trail; positive: ahead,
+        straight along `heading`), the trail's direction there and the speed the target had there
+        (nan ahead of it)."""
+        rows, arc = self._polyline()
+        pts = rows[:, :2]
+        offsets_m = np.asarray(offsets_m, dtype=float)
+        first_dir = pts[1] - pts[0] if len(pts) > 1 else heading
+        first_dir = first_dir / max(float(np.linalg.norm(first_dir)), 1e-9)
+
+        def at(s):
+            xy = np.stack([np.interp(s, arc, pts[:, 0]), np.interp(s, arc, pts[:, 1])], axis=-1)
+            xy = np.where((s > 0.0)[:, None], pts[-1] + np.maximum(s, 0.0)[:, None] * heading, xy)
+            return np.where((s < arc[0])[:, None], pts[0] + (s - arc[0])[:, None] * first_dir, xy)
+
+        points = at(offsets_m)
+        chord = at(offsets_m + _TRAIL_TANGENT_HALF_M) - at(offsets_m - _TRAIL_TANGENT_HALF_M)
+        moving = np.linalg.norm(chord, axis=1) > 1e-6
+        yaws = np.where(moving, np.arctan2(chord[:, 1], chord[:, 0]), yaw)
+        speeds = np.where(offsets_m > 0.0, np.nan, np.interp(offsets_m, arc, rows[:, 2]))
+        return points, yaws, speeds
+
+    def project(self, xy: np.ndarray, heading: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Arc position (0 at the target, negative behind it) and unit tangent of the nearest point
+        of the trail, extended straight ahead along `heading` beyond the target, for each row of xy."""
+        rows, arc = self._polyline()
+        pts = rows[:, :2]
+        far = pts[-1] + _TRAIL_KEEP_M * heading  # the straight extension ahead, as one more segment
+        pts, arc = np.vstack([pts, far]), np.r_[arc, _TRAIL_KEEP_M]
+        a, seg = pts[:-1], np.diff(pts, axis=0)
+        length = np.maximum(np.linalg.norm(seg, axis=1), 1e-9)
+        rel = xy[:, None, :] - a[None, :, :]
+        t = np.clip(np.sum(rel * seg[None], axis=2) / length[None] ** 2, 0.0, 1.0)
+        dist = np.linalg.norm(rel - t[..., None] * seg[None], axis=2)
+        best = np.argmin(dist, axis=1)
+        idx = np.arange(len(xy))
+        return arc[best] + t[idx, best] * length[best], seg[best] / length[best][:, None]
+
+
 def _steer_rad_per_unit(model) -> float | None:
     """Wheel (or yaw-gain) angle per unit steer command, as the model stores it in steer_rad."""
     params = getattr(model, "p", None)
@@ -649,4 +870,4 @@ def _model_steer_rate_limit(model) -> float:
 
 def make_mpc(config: MPCConfig, context) -> MPCController:
     """Registry factory for `controller.type: mpc` (its section: controller.mpc)."""
-    return MPCController(context.model, config, context.step_s)
+    return MPCController(context.model, config, context.step_s, width_m=context.ego_width_m)

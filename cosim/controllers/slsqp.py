@@ -2,7 +2,7 @@
 
 Kept as the baseline the LTV-MPC is measured against (`cosim bench mpc` times both on the same
 states) and as `controller.type: mpc_slsqp` for reproducing the released behaviour. The cost and
-plant follow ../shared/reference/paper-code-facts.md: squared positional terms toward the point
+plant follow the authors' released code (docs/paper.md): squared positional terms toward the point
 D = L (1 + 0.2 v_ref) behind the target along the mean heading, the range term (|p_ref - p| - D)^2,
 the unsquared yaw term ||psi mod 2pi - pi| - |psi_ref mod 2pi - pi||, and 2 |v_ref - v|.
 """
