@@ -132,7 +132,8 @@ class DetectorConfig:
         if self.max_point_height_m <= self.ground_clearance_m:
             raise FieldError("max_point_height_m", f"must be > ground_clearance_m ({self.ground_clearance_m})")
         if len(self.body_band_m) != 2 or not 0 <= self.body_band_m[0] < self.body_band_m[1]:
-            raise FieldError("body_band_m", f"must be [low, high] heights with 0 <= low < high, got {list(self.body_band_m)}")
+            raise FieldError("body_band_m",
+                             f"must be [low, high] heights with 0 <= low < high, got {list(self.body_band_m)}")
         if not self.min_top_m < self.max_top_m:
             raise FieldError("min_top_m", f"must be < max_top_m ({self.max_top_m}), got {self.min_top_m}")
         if self.min_points < 1:

@@ -263,7 +263,8 @@ def markdown(table: dict) -> str:
                      f"{f(a['mse_yaw_rad2'], 4)} | {f(a['mse_yaw_mod_pi_rad2'], 4)} | {a['heading_flips']} | "
                      f"{f(a['detection_rate'])} | {f(a['false_positive_rate'])} | {a['frames']} |")
     lines += ["", "By distance band:", "",
-              "| point cloud | band (m) | MSE_x (m²) | MSE_y (m²) | MSE_θ (rad²) | detection rate | FP rate | frames |",
+              "| point cloud | band (m) | MSE_x (m²) | MSE_y (m²) | MSE_θ (rad²) | detection rate | FP rate "
+              "| frames |",
               "|---|---|---|---|---|---|---|---|"]
     for name in SOURCES:
         for a, b in BANDS:

@@ -770,7 +770,7 @@ FIELD_RANGES: dict[str, dict[str, str]] = {
     "LidarConfig": {"channels": "[1, 256]", "upper_fov_deg": "[-90, 90]", "lower_fov_deg": "[-90, 90]",
                     "azimuth_steps": "[1, 8192]", "range_m": "(0, 500]", "min_range_m": "[0, 100]",
                     "rate_hz": "(0, 100]", "mount_height_m": "[0, 20]", "mount_forward_m": "[-20, 20]",
-                    "range_noise_m": "[0, 10]", "dropout": "[0, 1]", "vehicle_radius_m": "(0, 1000]"},
+                    "range_noise_m": "[0, 10]", "dropout": "[0, 1]"},
     "DetectorConfig": {"ground_clearance_m": "[0, 5]", "ceiling_margin_m": "[0, 5]", "max_point_height_m": "(0, 20]", "ground_inlier_m": "(0, 5]",
                        "cell_m": "[0.01, 5]", "cluster_radius_m": "(0, 10]", "min_points": "[1, 100000]",
                        "min_top_m": "[0, 10]", "max_top_m": "(0, 20]", "min_extent_m": "[0, 20]",

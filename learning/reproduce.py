@@ -78,11 +78,11 @@ PRESETS: dict[str, Preset] = {
     "small": Preset(
         name="small", train_networks=("roundabout", "town", "sumo:A10KW"), train_seeds=(10, 11),
         collect_duration_s=60.0, every_frames=2, step_s=0.1, views_fast=8, views_slow=8, lateral_step_m=0.5,
-        backbone="compact", pose_samples=30_000, pose_min_epochs=2, pose_batch=128, control_epochs=60,
+        backbone="compact", pose_samples=15_000, pose_min_epochs=2, pose_batch=128, control_epochs=60,
         dagger_rounds=2, dagger_seeds=(20, 21), eval_seeds=(0, 1), unseen_networks=("sumo:DRT", "sumo:bs3d"),
-        eval_duration_s=50.0, levels=(0.0, 0.25, 0.5), unseen_levels=(0.0, 0.5), workers=2,
+        eval_duration_s=30.0, levels=(0.0, 0.5), unseen_levels=(0.0, 0.5), workers=2,
         description="3 training networks x 2 seeds x 60 s, 8 views per frame (lateral sweep 0.5 m apart), "
-                    "compact PoseCNN, 30k training images per model; evaluation 50 s on 2 held-out seeds"),
+                    "compact PoseCNN, 15k training images per model; evaluation 30 s on 2 held-out seeds, levels 0 and 0.5"),
     # The paper's sizes: released view counts, AlexNet-shaped backbone, released schedule.
     "paper": Preset(
         name="paper", train_networks=("roundabout", "roundabout2", "grid", "town", "sumo:A10KW"),

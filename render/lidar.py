@@ -3,12 +3,12 @@
     lidar = Lidar(LidarConfig(enabled=True), geometry=load_scene_geometry(net_path, seed), seed=seed)
     cloud = lidar.sweep(snapshot)      # (N, 4) float32 in the ego frame: x fwd, y left, z up, label
 
-Why ray casting and not depth cubes from the GL renderer: the same 64 x 2048 sweep costs about
-18 ms here with Embree (BVH of the static scene built once per episode, a small one of the cars
-per sweep), every ray's exact range comes back, per-ray hit ids give the label column for free,
-and no GL context is needed. Depth cubes (4 faces at 512 x 181 px) cost about as much on Mesa's
-llvmpipe but sample the range through a pixel grid and need a segmentation pass for labels;
-docs/perception.md has the measurements.
+Why ray casting and not depth cubes from the GL renderer: a 64 x 2048 sweep costs 20-30 ms here
+with Embree (BVH of the static scene built once per episode, a small one of the cars per sweep),
+every ray's exact range comes back, per-ray hit ids give the label column for free, and no GL
+context is needed. Depth cubes sampled at the rays are faster at 512 px faces (about 11 ms on
+Mesa's llvmpipe) but put 13 % of the returns more than 10 cm off, and as slow at 1024 px while still
+not exact; labels would need a segmentation pass. `bench_lidar` measures both (docs/perception.md).
 
 The static scene is `render.scene`'s tiles (road, pavement, kerbs, markings, poles, trees,
 buildings, grass), the same geometry and seed as the cameras; the cars are `render.meshes.car_meshes`
@@ -83,7 +83,8 @@ class Lidar:
         # (channels, azimuth_steps, 3) unit rays in the sensor frame (x fwd, y left, z up), channel-major
         self.directions = np.stack([ce * np.cos(az)[None], ce * np.sin(az)[None],
                                     np.repeat(np.sin(el)[:, None], len(az), 1)], -1).reshape(-1, 3)
-        self._directions32 = self.directions.astype(np.float32)
+        self._directions_t = np.ascontiguousarray(self.directions.T, dtype=np.float32)  # (3, rays)
+        self._origins = np.empty((len(self.directions), 3), np.float32)
         self._elevations, self._azimuth_step = el, 2.0 * np.pi / config.azimuth_steps
         self._pool = None
         self._car_cache: dict[tuple, np.ndarray] = {}
@@ -129,8 +130,8 @@ class Lidar:
         world_dirs[:, 0] = c * d[:, 0] - s * d[:, 1]
         world_dirs[:, 1] = s * d[:, 0] + c * d[:, 1]
         world_dirs[:, 2] = d[:, 2]
-        origins = np.broadcast_to((position - self.origin).astype(np.float32), d.shape)
-        origins = np.ascontiguousarray(origins)
+        origins = self._origins
+        origins[:] = (position - self.origin).astype(np.float32)
         ranges = np.full(len(d), cfg.range_m, np.float32)
         labels = np.zeros(len(d), np.int16)
         if self._static is not None:
@@ -159,9 +160,10 @@ class Lidar:
         self.last_ranges = image.reshape(cfg.channels, cfg.azimuth_steps)
         self.last_labels = labels.reshape(cfg.channels, cfg.azimuth_steps)
         cloud = np.empty((len(index), 4), np.float32)
-        cloud[:, :3] = self._directions32[index] * r[:, None]
-        cloud[:, 0] += cfg.mount_forward_m
-        cloud[:, 2] += cfg.mount_height_m
+        for k, offset in enumerate((cfg.mount_forward_m, 0.0, cfg.mount_height_m)):  # 1D gathers: 3x faster
+            np.multiply(self._directions_t[k][index], r, out=cloud[:, k])
+            if offset:
+                cloud[:, k] += np.float32(offset)
         cloud[:, 3] = labels[index]
         self.sweeps += 1
         self.last_stats = {"static_ms": (t1 - t0) * 1e3, "cars_ms": (t2 - t1) * 1e3,
@@ -322,4 +324,54 @@ def bench_lidar(network: str = "town", n_sweeps: int = 60, seed: int = 0, warmup
         "points_median": int(np.median(points)), "static_triangles": lidar.n_static_triangles,
         "bvh_build_s": round(lidar.build_s, 3), "setup_s": round(setup_s, 3),
         "detect_ms_median": med(detect), "goal_ms": 30.0,
+        "gl_depth_cube": _gl_cube_comparison(net_path, geometry, snapshots[warmup:], config, seed),
     }
+
+
+def _gl_cube_comparison(net_path, geometry, snapshots, cfg: LidarConfig, seed: int,
+                        face_px: int = 512) -> Optional[dict]:
+    """The alternative: 4 GL depth faces (90 deg each) rendered at the sensor and sampled at the rays
+    (nearest pixel). Its ms per sweep and its range error against the exact (noise-free) cast."""
+    from dataclasses import replace
+
+    from cosim.errors import RenderError
+    from cosim.scenario import CameraConfig
+
+    from .camera import Intrinsics, Mount, camera_pose_world
+    from .session import RenderSession
+
+    exact = Lidar(replace(cfg, range_noise_m=0.0, dropout=0.0), geometry, seed)
+    f = face_px / 2.0
+    tan_up = math.tan(math.radians(cfg.upper_fov_deg)) / math.cos(math.pi / 4)
+    tan_down = -math.tan(math.radians(cfg.lower_fov_deg)) / math.cos(math.pi / 4)
+    k = Intrinsics(face_px, int(math.ceil(f * (tan_up + tan_down))), f, f, face_px / 2.0, f * tan_up)
+    el, az = np.meshgrid(cfg.elevations_rad(), cfg.azimuths_rad(), indexing="ij")
+    face = (np.floor((az + math.pi / 4) / (math.pi / 2)) % 4).astype(int)
+    rel = (az - face * math.pi / 2 + math.pi) % (2 * math.pi) - math.pi
+    u = np.clip((k.cx - f * np.tan(rel)).astype(int), 0, k.width_px - 1)
+    v = np.clip((k.cy - f * np.tan(el) / np.cos(rel)).astype(int), 0, k.height_px - 1)
+    to_range = 1.0 / (np.cos(el) * np.cos(rel))
+    camera = CameraConfig(enabled=True, draw_distance_m=cfg.range_m + 10.0, detail_distance_m=cfg.range_m)
+    walls, errors = [], []
+    try:
+        with RenderSession(net_path, camera, seed) as session:
+            for snap in snapshots:
+                t = time.perf_counter()
+                depth = np.stack([session.render_view(camera_pose_world(snap.ego, Mount(height_m=cfg.mount_height_m,
+                                                                                        yaw_rad=i * math.pi / 2)),
+                                                      k, snap if i == 0 else None).depth for i in range(4)])
+                ranges = depth[face, v, u] * to_range
+                walls.append(time.perf_counter() - t)
+                exact.sweep(snap)
+                truth = exact.last_ranges
+                both = np.isfinite(truth) & (ranges < cfg.range_m)
+                errors.append(np.abs(ranges[both] - truth[both]))
+    except RenderError as exc:  # no OpenGL here: the comparison is left out
+        return {"error": str(exc)}
+    finally:
+        exact.close()
+    e = np.concatenate(errors)
+    return {"face_px": [k.width_px, k.height_px], "ms_per_sweep_median": round(1000 * float(np.median(walls)), 2),
+            "range_error_m_median": round(float(np.median(e)), 3),
+            "range_error_m_p99": round(float(np.percentile(e, 99)), 3),
+            "share_of_returns_off_by_more_than_0.1m": round(float((e > 0.1).mean()), 3)}

@@ -127,7 +127,8 @@ def depth_to_ego_points(depth: np.ndarray, intrinsics, camera_pose_world: np.nda
 
 # ------------------------------------------------------------------------------------ bench
 
-def bench_stereo(network: str = "town", repeats: int = 20, seed: int = 0, config: Optional[StereoConfig] = None) -> dict:
+def bench_stereo(network: str = "town", repeats: int = 20, seed: int = 0,
+                 config: Optional[StereoConfig] = None) -> dict:
     """Median ms of SGBM on one rendered 1200x352 pair (render time of the pair reported beside it)."""
     import cv2
 
