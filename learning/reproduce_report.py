@@ -118,8 +118,9 @@ def acceptance(records) -> list[dict]:
 def figure_perturbation(records, path: Path) -> Optional[Path]:
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(10, 3.8), dpi=110)
+    fig = Figure(figsize=(13, 4.2), dpi=110)
     axes = fig.subplots(1, 2, sharey=True)
+    colours = _colours(sorted({r["label"] for r in records}))
     drawn = False
     for ax, group in zip(axes, GROUPS):
         by_method: dict[str, list] = {}
@@ -132,17 +133,18 @@ def figure_perturbation(records, path: Path) -> Optional[Path]:
             if len(pts) < 2:
                 continue
             lv, mean, std = map(np.array, zip(*pts))
-            ax.errorbar(lv, mean, yerr=std, marker="o", capsize=3, label=label)
+            ax.errorbar(lv, mean, yerr=std, marker="o", capsize=3, label=label, color=colours[label])
             drawn = True
         ax.set_title(group.replace("_", " "))
         ax.set_xlabel("perturbation level L (impulse 2·L·m_ego)")
         ax.set_ylim(-2, 105)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("RC % (frames; mean ± std over episodes)")
-    axes[0].legend(fontsize=7)
     if not drawn:
         return None
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="center right", fontsize=7)
+    fig.tight_layout(rect=(0, 0, 0.76, 1))
     _save(fig, path)
     return path
 
@@ -168,26 +170,37 @@ def figure_speed_ranges(repro, rows, path: Path) -> Optional[Path]:
         return None
     edges = sorted({k for bins in pooled.values() for k in bins}, key=lambda k: k[0])
     names = [f"{lo:g}–{hi:g}" if hi is not None else f"≥{lo:g}" for lo, hi in edges]
-    fig = Figure(figsize=(11, 4), dpi=110)
+    fig = Figure(figsize=(14, 4.2), dpi=110)
     axes = fig.subplots(1, 2)
     width = 0.8 / len(pooled)
+    colours = _colours(sorted(pooled))
     x = np.arange(len(edges))
     for i, (name, bins) in enumerate(sorted(pooled.items())):
         n = np.array([bins.get(k, [0, 0, 0])[0] for k in edges], dtype=float)
         with np.errstate(invalid="ignore", divide="ignore"):
             for ax, j in zip(axes, (1, 2)):
                 ax.bar(x + (i - (len(pooled) - 1) / 2) * width,
-                       np.array([bins.get(k, [0, 0, 0])[j] for k in edges]) / n, width, label=name)
+                       np.array([bins.get(k, [0, 0, 0])[j] for k in edges]) / n, width, label=name,
+                       color=colours[name])
     for ax, ylabel, title in zip(axes, ("mean |Δv| (m/s)", "mean |Δa| (m/s²)"), ("velocity", "acceleration")):
         ax.set_xticks(x, names, rotation=30)
         ax.set_xlabel("target speed range (m/s)")
         ax.set_ylabel(ylabel)
         ax.set_title(f"{title} difference, target vs ego (held-out routes, L = 0)")
         ax.grid(axis="y", alpha=0.3)
-    axes[0].legend(fontsize=6)
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="center right", fontsize=7)
+    fig.tight_layout(rect=(0, 0, 0.8, 1))
     _save(fig, path)
     return path
+
+
+def _colours(names) -> dict:
+    """One distinct colour per method (tab20: more methods than tab10 has colours)."""
+    from matplotlib import colormaps
+
+    cmap = colormaps["tab20"]
+    return {name: cmap(i % 20) for i, name in enumerate(names)}
 
 
 def figure_frames(repro, frames: dict, path: Path) -> Optional[Path]:
