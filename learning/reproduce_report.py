@@ -150,49 +150,15 @@ def figure_perturbation(records, path: Path) -> Optional[Path]:
 
 
 def figure_speed_ranges(repro, rows, path: Path) -> Optional[Path]:
-    """Paper Fig. 7: sample-weighted mean |Δv|, |Δa| by target-speed range, held-out routes, level 0."""
-    from matplotlib.figure import Figure
+    """Paper Fig. 7 for every method: held-out routes, level 0."""
+    from cosim.batch.report import speed_ranges_figure
 
-    pooled: dict[str, dict[tuple, list[float]]] = {}
     label = {m.key: m.label for m in repro.methods}
+    groups: dict[str, list] = {}
     for r in rows:
-        if r["group"] != "held_out_routes" or r["level"] != 0.0:
-            continue
-        bins = pooled.setdefault(label.get(r["method"], r["method"]), {})
-        for b in r["summary"].get("speed_ranges") or []:
-            n, dv, da = b.get("n") or 0, b.get("mean_abs_dv_mps"), b.get("mean_abs_da_mps2")
-            acc = bins.setdefault((b.get("lo_mps"), b.get("hi_mps")), [0.0, 0.0, 0.0])
-            if n and dv is not None and da is not None:
-                acc[0] += n
-                acc[1] += n * dv
-                acc[2] += n * da
-    if not pooled:
-        return None
-    edges = sorted({k for bins in pooled.values() for k in bins}, key=lambda k: k[0])
-    names = [f"{lo:g}–{hi:g}" if hi is not None else f"≥{lo:g}" for lo, hi in edges]
-    fig = Figure(figsize=(14, 4.2), dpi=110)
-    axes = fig.subplots(1, 2)
-    width = 0.8 / len(pooled)
-    colours = _colours(sorted(pooled))
-    x = np.arange(len(edges))
-    for i, (name, bins) in enumerate(sorted(pooled.items())):
-        n = np.array([bins.get(k, [0, 0, 0])[0] for k in edges], dtype=float)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            for ax, j in zip(axes, (1, 2)):
-                ax.bar(x + (i - (len(pooled) - 1) / 2) * width,
-                       np.array([bins.get(k, [0, 0, 0])[j] for k in edges]) / n, width, label=name,
-                       color=colours[name])
-    for ax, ylabel, title in zip(axes, ("mean |Δv| (m/s)", "mean |Δa| (m/s²)"), ("velocity", "acceleration")):
-        ax.set_xticks(x, names, rotation=30)
-        ax.set_xlabel("target speed range (m/s)")
-        ax.set_ylabel(ylabel)
-        ax.set_title(f"{title} difference, target vs ego (held-out routes, L = 0)")
-        ax.grid(axis="y", alpha=0.3)
-    handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="center right", fontsize=7)
-    fig.tight_layout(rect=(0, 0, 0.8, 1))
-    _save(fig, path)
-    return path
+        if r["group"] == "held_out_routes" and r["level"] == 0.0:
+            groups.setdefault(label.get(r["method"], r["method"]), []).append(r["summary"])
+    return speed_ranges_figure(groups, path, title=", target vs ego (held-out routes, L = 0)")
 
 
 def _colours(names) -> dict:

@@ -164,51 +164,69 @@ def _figure_rc_vs_perturbation(ok, path: Path) -> Optional[Path]:
 
 def _figure_speed_ranges(suite: Suite, records: Mapping[str, dict], path: Path) -> Optional[Path]:
     """Sample-weighted mean |Δv| and |Δa| per target-speed bin, pooled over each controller's episodes."""
-    import numpy as np
-
     from .results import controller_label
 
-    pooled: dict[str, dict[tuple, list[float]]] = {}
+    groups: dict[str, list[dict]] = {}
     for spec in suite.episodes:
         record = records.get(spec.episode_id)
-        if not record or record.get("batch_status") != OK:
-            continue
-        bins = pooled.setdefault(controller_label(spec.scenario), {})
-        for r in (record.get("summary") or {}).get("speed_ranges") or []:
-            lo, hi = r.get("lo_mps", r.get("lo")), r.get("hi_mps", r.get("hi"))
-            n = r.get("n") or 0
-            dv, da = r.get("mean_abs_dv_mps", r.get("mean_abs_dv")), r.get("mean_abs_da_mps2", r.get("mean_abs_da"))
-            acc = bins.setdefault((lo, hi), [0.0, 0.0, 0.0])
-            if n and dv is not None and da is not None:
-                acc[0] += n
-                acc[1] += n * dv
-                acc[2] += n * da
+        if record and record.get("batch_status") == OK:
+            groups.setdefault(controller_label(spec.scenario), []).append(record.get("summary") or {})
+    return speed_ranges_figure(groups, path, legend_title="controller")
+
+
+def speed_ranges_figure(groups: Mapping[str, list], path: Path, title: str = "",
+                        legend_title: Optional[str] = None) -> Optional[Path]:
+    """The paper's Fig. 7: per group (label -> episode summaries), the sample-weighted mean |Δv| and
+    |Δa| between target and ego in each target-speed range (the summaries' `speed_ranges`)."""
+    import numpy as np
+
+    pooled: dict[str, dict[tuple, list[float]]] = {}
+    for label, summaries in groups.items():
+        bins = pooled.setdefault(str(label), {})
+        for summary in summaries:
+            for r in summary.get("speed_ranges") or []:
+                lo, hi = r.get("lo_mps", r.get("lo")), r.get("hi_mps", r.get("hi"))
+                n = r.get("n") or 0
+                dv = r.get("mean_abs_dv_mps", r.get("mean_abs_dv"))
+                da = r.get("mean_abs_da_mps2", r.get("mean_abs_da"))
+                acc = bins.setdefault((lo, hi), [0.0, 0.0, 0.0])
+                if n and dv is not None and da is not None:
+                    acc[0] += n
+                    acc[1] += n * dv
+                    acc[2] += n * da
+    pooled = {k: v for k, v in pooled.items() if v}
     if not pooled:
         return None
+    from matplotlib import colormaps
     from matplotlib.figure import Figure
 
     edges = sorted({key for bins in pooled.values() for key in bins}, key=lambda k: k[0])
-    labels = [f"{lo:g}–{hi:g}" if hi is not None else f"≥{lo:g}" for lo, hi in edges]
-    fig = Figure(figsize=(9, 3.6), dpi=110)
+    ticks = [f"{lo:g}–{hi:g}" if hi is not None else f"≥{lo:g}" for lo, hi in edges]
+    fig = Figure(figsize=(9 if len(pooled) <= 3 else 14, 3.6 if len(pooled) <= 3 else 4.2), dpi=110)
     axes = fig.subplots(1, 2)
     width = 0.8 / len(pooled)
     x = np.arange(len(edges))
-    for i, (controller, bins) in enumerate(sorted(pooled.items())):
+    cmap = colormaps["tab20" if len(pooled) > 10 else "tab10"]  # one distinct colour per group
+    for i, (label, bins) in enumerate(sorted(pooled.items())):
         n = np.array([bins.get(k, [0, 0, 0])[0] for k in edges], dtype=float)
         with np.errstate(invalid="ignore", divide="ignore"):
             dv = np.array([bins.get(k, [0, 0, 0])[1] for k in edges]) / n
             da = np.array([bins.get(k, [0, 0, 0])[2] for k in edges]) / n
-        for ax, values in zip(axes, (dv, da)):
-            ax.bar(x + (i - (len(pooled) - 1) / 2) * width, values, width, label=str(controller))  # NaN: empty bin
-    for ax, ylabel in zip(axes, ("mean |Δv| (m/s)", "mean |Δa| (m/s²)")):
-        ax.set_xticks(x, labels, rotation=30)
+        for ax, values in zip(axes, (dv, da)):  # NaN: an empty bin, no bar
+            ax.bar(x + (i - (len(pooled) - 1) / 2) * width, values, width, label=label, color=cmap(i % cmap.N))
+    for ax, ylabel, name in zip(axes, ("mean |Δv| (m/s)", "mean |Δa| (m/s²)"), ("velocity", "acceleration")):
+        ax.set_xticks(x, ticks, rotation=30)
         ax.set_xlabel("target speed range (m/s)")
         ax.set_ylabel(ylabel)
+        ax.set_title(f"{name} difference{title}")
         ax.grid(axis="y", alpha=0.3)
-    axes[0].set_title("velocity difference")
-    axes[1].set_title("acceleration difference")
-    axes[0].legend(title="controller")
-    fig.tight_layout()
+    if len(pooled) <= 3:
+        axes[0].legend(title=legend_title)
+        fig.tight_layout()
+    else:  # many groups: the legend beside the plots, not over the bars
+        handles, labels = axes[0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="center right", fontsize=7, title=legend_title)
+        fig.tight_layout(rect=(0, 0, 0.8, 1))
     _save_atomically(fig, path)
     return path
 
