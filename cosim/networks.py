@@ -393,6 +393,12 @@ def largest_component_of_net(net, vclass: str = "passenger", components=None) ->
 
 def components_of_net(net, vclass: str = "passenger") -> list[frozenset[str]]:
     """strong_components for an already parsed sumolib net (with or without internal lanes)."""
+    _, ids, succ = _successors(net, vclass)
+    return _tarjan(sorted(ids), succ)
+
+
+def _successors(net, vclass: str) -> tuple[list, set[str], dict[str, list[str]]]:
+    """The drivable edges of `net` for `vclass`, their ids and, for each, the sorted edges it connects to."""
     edges = drivable_edges(net, vclass)
     ids = {e.getID() for e in edges}
     succ: dict[str, list[str]] = {}
@@ -403,7 +409,7 @@ def components_of_net(net, vclass: str = "passenger") -> list[frozenset[str]]:
                                              for c in conns):
                 nxt.add(to_edge.getID())
         succ[e.getID()] = sorted(nxt)
-    return _tarjan(sorted(ids), succ)
+    return edges, ids, succ
 
 
 def _tarjan(nodes: list[str], succ: dict[str, list[str]]) -> list[frozenset[str]]:
@@ -521,17 +527,9 @@ class RouteGraph:
 
 def route_graph_of_net(net, vclass: str = "passenger") -> RouteGraph:
     """RouteGraph of a parsed sumolib net (with or without internal lanes)."""
-    edges = drivable_edges(net, vclass)
-    ids = {e.getID() for e in edges}
-    succ: dict[str, tuple[str, ...]] = {}
-    for e in edges:
-        nxt = set()
-        for to_edge, conns in e.getOutgoing().items():
-            if to_edge.getID() in ids and any(c.getFromLane().allows(vclass) and c.getToLane().allows(vclass)
-                                             for c in conns):
-                nxt.add(to_edge.getID())
-        succ[e.getID()] = tuple(sorted(nxt))
-    comps = _tarjan(sorted(ids), {k: list(v) for k, v in succ.items()})
+    edges, ids, lists = _successors(net, vclass)
+    succ: dict[str, tuple[str, ...]] = {k: tuple(v) for k, v in lists.items()}
+    comps = _tarjan(sorted(ids), lists)
     core = comps[0] if comps else frozenset()
     neighbours: dict[str, set[str]] = {}
     for e in edges:

@@ -380,7 +380,7 @@ class Reproduction:
     def _train_pose(self, name: str, data: Path) -> dict:
         from .train import train
 
-        n = _n_train_estimate(data, identity_only=False)
+        n = _n_train_estimate(data)
         res = train("pose", data, self.model(name), self._train_cfg("pose", n), progress=self.progress)
         return _train_summary(res)
 
@@ -519,11 +519,11 @@ def _digest(value) -> str:
     return hashlib.sha1(json.dumps(value, sort_keys=True).encode()).hexdigest()[:8]
 
 
-def _n_train_estimate(data: Path, identity_only: bool) -> int:
+def _n_train_estimate(data: Path) -> int:
+    """Training samples after the episode split holds out about 15 % (TrainConfig.val_fraction)."""
     from .dataset import read_manifest
 
-    m = read_manifest(data)
-    return int(m.n * 0.85)
+    return int(read_manifest(data).n * 0.85)
 
 
 def _train_summary(res) -> dict:
