@@ -103,9 +103,12 @@ def _parser() -> argparse.ArgumentParser:
                    help="depth stored as depth_png: the renderer's or SGBM stereo (then GT is kept beside)")
     c.add_argument("--no-progress", action="store_true", help="no progress bar or lines on stderr")
 
-    d = sub.add_parser("data", help="inspect a dataset folder")
-    d.add_argument("what", metavar="ACTION", choices=["info"], help="info: frames, episodes, networks, size")
-    d.add_argument("folder", type=Path, help="dataset folder (what cosim collect or augment wrote)")
+    d = sub.add_parser("data", help="inspect dataset folders, or merge augmented ones (DAgger's aggregation)")
+    d.add_argument("what", metavar="ACTION", choices=["info", "merge"],
+                   help="info: frames, episodes, networks, size of one folder; merge: several augmented folders "
+                        "into --out, episode ids kept distinct")
+    d.add_argument("folder", type=Path, nargs="+", help="dataset folder(s) (what cosim collect or augment wrote)")
+    d.add_argument("--out", type=Path, default=None, help="merge only: the merged augmented folder, resumable (default: none; merge needs it)")
 
     a = sub.add_parser("augment", help="novel off-trajectory views of a collected dataset (128x128 + labels)")
     a.add_argument("data", type=Path, help="dataset folder written by cosim collect")
@@ -116,11 +119,15 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--views-fast", type=int, default=32, help="views per frame when the target is > 6 m/s")
     a.add_argument("--views-slow", type=int, default=22, help="views per frame otherwise")
     a.add_argument("--lateral-step", type=float, default=0.2, help="m between views of the lateral sweep")
+    a.add_argument("--yaw-std", type=float, default=0.05, help="rad, std of each view's yaw offset (released: 0.05)")
+    a.add_argument("--longitudinal-std", type=float, default=2.0 / 3.0,
+                   help="m, std of each view's forward offset (released: 2/3)")
     a.add_argument("--seed", type=int, default=0, help="seed of the view sampling")
     a.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
     a.add_argument("--depth-source", choices=["stored", "sgbm", "ground_truth"], default="stored",
                    help="depth the warp uses: the collected depth_png (default), SGBM on the stored stereo pair, "
                         "or ground truth (kept beside SGBM when collected with --depth-source sgbm)")
+    a.add_argument("--no-progress", action="store_true", help="no progress lines on stderr")
 
     ed = sub.add_parser("eval-detector", help="Table III: detector error on LiDAR / SGBM / GT-depth point clouds")
     ed.add_argument("suite", type=Path, help="suite YAML file: the episodes to evaluate on")
@@ -151,6 +158,8 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--threads", type=int, default=0, help="torch CPU threads; 0: torch's own choice (default: 0)")
     t.add_argument("--device", choices=["auto", "cpu", "cuda"], default="auto",
                    help="auto: a GPU when torch sees one, else the CPU (deterministic there) (default auto)")
+    t.add_argument("--init", type=Path, default=None, metavar="CHECKPOINT",
+                   help="start from these weights (same model kind and backbone): fine-tuning (default: random)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar or lines on stderr")
 
     rp = sub.add_parser("reproduce", help="the paper's comparison end to end: collect, augment, train, evaluate, "
@@ -306,9 +315,27 @@ def _cmd_learning(args) -> int:
         print(json.dumps(result))
         return 0 if not result["failed"] else 1
     if args.command == "data":
-        from .learning.collect import data_info
+        if args.what == "info":
+            if len(args.folder) != 1 or args.out is not None:
+                raise UserError("data info: give one dataset folder and no --out")
+            from .learning.collect import data_info
 
-        print(json.dumps(data_info(args.folder), indent=1))
+            print(json.dumps(data_info(args.folder[0]), indent=1))
+            return 0
+        if args.out is None or len(args.folder) < 2:
+            raise UserError("data merge: give two or more augmented dataset folders and --out MERGED")
+        from .learning.dataset import merge_datasets, read_manifest
+        from .outputs import open_folder
+
+        for src in args.folder:  # before anything is written
+            if read_manifest(src).kind != "cosim-augmented":
+                raise UserError(f"{src}: a {read_manifest(src).kind} dataset; merge reads what cosim augment writes")
+        if any(Path(src).resolve() == args.out.resolve() for src in args.folder):
+            raise UserError(f"--out {args.out}: is one of the folders to merge")
+        open_folder(args.out, "merge")
+        merged = merge_datasets(args.folder, args.out)
+        print(json.dumps({"out": str(args.out), "sources": len(args.folder), "episodes": len(merged.episodes),
+                          "samples": int(sum(int(sh["n"]) for sh in merged.shards))}))
         return 0
     if args.command == "augment":
         from .learning.augment import AugmentConfig
@@ -318,13 +345,15 @@ def _cmd_learning(args) -> int:
 
         try:
             cfg = AugmentConfig(views_fast=args.views_fast, views_slow=args.views_slow,
-                                lateral_step_m=args.lateral_step)
+                                lateral_step_m=args.lateral_step, yaw_std_rad=args.yaw_std,
+                                longitudinal_std_m=args.longitudinal_std)
         except FieldError as exc:
-            flag = {"views_fast": "--views-fast", "views_slow": "--views-slow",
-                    "lateral_step_m": "--lateral-step"}.get(exc.field, exc.field)
+            flag = {"views_fast": "--views-fast", "views_slow": "--views-slow", "lateral_step_m": "--lateral-step",
+                    "yaw_std_rad": "--yaw-std", "longitudinal_std_m": "--longitudinal-std"}.get(exc.field, exc.field)
             raise UserError(f"{flag}: {exc.detail}") from None
         print(json.dumps(augment_dataset(args.data, args.out, args.method, cfg, seed=args.seed,
-                                          workers=args.workers, depth_source=args.depth_source)))
+                                          workers=args.workers, depth_source=args.depth_source,
+                                          progress=not args.no_progress)))
         return 0
     if args.command == "eval-augment":
         from .learning.pipeline import eval_augment
@@ -343,7 +372,8 @@ def _cmd_learning(args) -> int:
     factors = tuple(10.0 ** -(i + 1) if i < 1 else 10.0 ** -3 for i in range(len(milestones)))
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone,
                       lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
-                      seed=args.seed, num_threads=args.threads, device=args.device)
+                      seed=args.seed, num_threads=args.threads, device=args.device,
+                      init_from=None if args.init is None else str(args.init))
     result = train(args.kind, args.data, args.out, cfg, progress=not args.no_progress)
     print(json.dumps(result.__dict__ if hasattr(result, "__dict__") else result, default=str))
     return 0

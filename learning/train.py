@@ -71,6 +71,9 @@ class TrainConfig:
     checkpoint_minutes: float = 5.0  # also checkpoint inside an epoch this often (0: every batch)
     # "auto": a GPU when torch sees one, else the CPU (where training is deterministic for a seed).
     device: str = "auto"
+    # Start from these weights (a checkpoint file or training folder of the same kind and shape), with
+    # their input/output normalisation: fine-tuning, e.g. a DAgger round on aggregated data.
+    init_from: Optional[str] = None
 
     def __post_init__(self):
         for name in ("lr_milestones_epochs", "lr_factors"):
@@ -106,6 +109,11 @@ class TrainConfig:
             raise FieldError("use_augmented", f"must be true, false or null, got {self.use_augmented!r}")
         if not (isinstance(self.checkpoint_minutes, (int, float)) and self.checkpoint_minutes >= 0):
             raise FieldError("checkpoint_minutes", f"must be >= 0, got {self.checkpoint_minutes!r}")
+        if self.init_from is not None:
+            if isinstance(self.init_from, Path):
+                object.__setattr__(self, "init_from", str(self.init_from))
+            if not isinstance(self.init_from, str) or not self.init_from:
+                raise FieldError("init_from", f"must be a checkpoint path or null, got {self.init_from!r}")
 
     def lr_at(self, epoch: int) -> float:
         """Learning rate of a 0-based epoch."""
@@ -317,6 +325,13 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
             return _result_from_payload(kind, out_dir, resume, config)
 
     task = _Task(kind, config)
+    init = None
+    if resume is None and config.init_from is not None:  # checked before the (slow) data loading
+        init = load_checkpoint(config.init_from, kind)
+        if init.model.config() != task.make().config():
+            raise CheckpointError(f"{init.path}: --init is a {init.model.config()['class']} "
+                                  f"{init.model.config().get('backbone', '')} model; this run trains "
+                                  f"{task.make().config()}")
     arrays = load_arrays(data_dir, keys=task.keys, identity_only=not config.augmented_for(kind), manifest=manifest)
     n_all = len(arrays["episode"])
     if n_all < 2:
@@ -336,14 +351,14 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(config.seed)
             return _run(task, config, arrays, train_idx, val_idx, norm, resume, data_dir, out_dir, data_sha,
-                        manifest, progress, call_start)
+                        manifest, progress, call_start, init)
     finally:
         torch.use_deterministic_algorithms(prev_det, warn_only=prev_det_warn)
         torch.set_num_threads(prev_threads)
 
 
 def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, resume, data_dir: Path, out_dir: Path,
-         data_sha: str, manifest, progress: bool, call_start: float) -> TrainResult:
+         data_sha: str, manifest, progress: bool, call_start: float, init=None) -> TrainResult:
     import torch
     from torch.utils.data import BatchSampler, DataLoader, RandomSampler
 
@@ -366,6 +381,8 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
     history: list[dict] = []
     best_val, best_epoch = math.inf, 0
     start_epoch, start_batch, partial = 0, 0, (0.0, 0)
+    if resume is None and init is not None:
+        model.load_state_dict(init.model.state_dict())  # weights and the normalisation they were trained with
     if resume is not None:
         model.load_state_dict(resume["model_state"])
         optimizer.load_state_dict(resume["optimizer_state"])  # follows the parameters' device

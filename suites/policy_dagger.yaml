@@ -1,14 +1,15 @@
-# DAgger round for the shipped policy: the round-1 policy drives on sumo:A10KW (a training network;
-# seeds 10-15, never an evaluation seed) while the MPC labels what it sees.
-#   cosim collect suites/policy_dagger.yaml --out data/policy_dagger --workers 2 --every 2 --driver models/policy_warp_round1
+# DAgger round for the shipped policy: the round-1 policy drives on sumo:A10KW (its hardest training
+# network; seeds 10-17, training seeds, never an evaluation or validation seed) while the MPC expert
+# labels what it sees.
+#   cosim collect suites/policy_dagger.yaml --out data/policy_dagger --workers 2 --every 2 --driver runs/round1
 name: policy_dagger
-description: Round-2 data for the shipped policy, the learned policy driving and the MPC labelling.
+description: DAgger data for the shipped policy, the learned policy driving and the MPC labelling.
 base: ../scenarios/roundabout.yaml
 set:
   name: policy_dagger
   duration_s: 100.0
   network: "sumo:A10KW"
 matrix:
-  seed: [10, 11, 12, 13, 14, 15]
+  seed: [10, 11, 12, 13, 14, 15, 16, 17]
 timeout_s: 1800
 recycle_after: 5

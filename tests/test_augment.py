@@ -212,6 +212,17 @@ def test_augment_config_rejects_bad_values(field, value):
     assert err.value.field == field
 
 
+@pytest.mark.parametrize("flag, value", [("--yaw-std", "-0.1"), ("--longitudinal-std", "nan"),
+                                         ("--lateral-step", "-1")])
+def test_augment_cli_names_the_bad_sampling_flag(tmp_path, capsys, flag, value):
+    from cosim.cli import main
+
+    assert main(["augment", str(tmp_path), "--out", str(tmp_path / "aug"), flag, value]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"cosim: error: {flag}:")
+    assert not (tmp_path / "aug").exists()
+
+
 @pytest.mark.parametrize("field, value", [
     ("source_stride_px", (0, 2)), ("source_stride_px", 2), ("supersample", 0), ("refine_iterations", -1),
     ("occlusion_tolerance", 1.5), ("near_m", 0.0), ("fill_holes", "yes"), ("background_fill_px", -1),

@@ -80,6 +80,17 @@ def test_merge_gives_unique_episodes(tmp_path):
     tr, va = split_by_episode(arrays["episode"], 0.2, 0)
     assert not set(arrays["episode"][tr]) & set(arrays["episode"][va])
 
+    # the same through the CLI (cosim data merge), and its bad input
+    from cosim.cli import main
+
+    assert main(["data", "merge", str(tmp_path / "a"), str(tmp_path / "b"), "--out", str(tmp_path / "m2")]) == 0
+    again = load_arrays(tmp_path / "m2")
+    assert (again["episode"] == arrays["episode"]).all() and (again["image"] == arrays["image"]).all()
+    assert main(["data", "merge", str(tmp_path / "a"), "--out", str(tmp_path / "m3")]) == 2
+    assert main(["data", "merge", str(tmp_path / "a"), str(tmp_path / "b"), "--out", str(tmp_path / "a")]) == 2
+    assert main(["data", "info", str(tmp_path / "a"), str(tmp_path / "b")]) == 2
+    assert not (tmp_path / "m3").exists()
+
 
 def test_bad_input_is_one_line_exit_2(tmp_path):
     from cosim.cli import main

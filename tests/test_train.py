@@ -154,6 +154,24 @@ def test_resume_after_an_interrupted_run_equals_the_uninterrupted_run(data, tmp_
     assert again.epochs_done == 2 and again.metrics == second.metrics
 
 
+def test_init_from_starts_at_the_given_weights_and_refuses_another_shape(data, tmp_path, pose_run):
+    tuned = train("pose", data, tmp_path / "tuned", TrainConfig(epochs=1, init_from=str(pose_run.checkpoint), **FAST),
+                  progress=False)
+    scratch_first = pose_run.history[0]["train_loss"]
+    # one epoch from 2 trained epochs starts where those ended: below a first epoch from scratch
+    assert tuned.history[0]["train_loss"] < 0.8 * scratch_first
+    assert torch.load(tuned.checkpoint, weights_only=True)["train_config"]["init_from"] == str(pose_run.checkpoint)
+    with pytest.raises(CheckpointError, match="control checkpoint, expected a pose"):
+        control = train("control", data, tmp_path / "ctl", TrainConfig(epochs=1, **FAST), progress=False)
+        train("pose", data, tmp_path / "bad", TrainConfig(epochs=1, init_from=str(control.checkpoint), **FAST),
+              progress=False)
+    with pytest.raises(CheckpointError, match="this run trains"):
+        train("pose", data, tmp_path / "bad2", TrainConfig(epochs=1, init_from=str(pose_run.checkpoint),
+                                                            **dict(FAST, backbone="alexnet")), progress=False)
+    with pytest.raises(FieldError):
+        TrainConfig(init_from="")
+
+
 def test_resume_inside_an_epoch_after_a_kill(data, tmp_path, monkeypatch):
     cfg = TrainConfig(epochs=2, checkpoint_minutes=0, **dict(FAST, batch_size=8))
     reference = train("control", data, tmp_path / "ref", cfg, progress=False)
