@@ -152,6 +152,7 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--epochs", type=int, default=120, help="default 120 (the released schedule)")
     t.add_argument("--batch-size", type=int, default=256, help="samples per batch")
     t.add_argument("--backbone", choices=["alexnet", "compact"], default="alexnet", help="pose only")
+    t.add_argument("--lr", type=float, default=1e-3, help="base learning rate of Adam (released: 1e-3)")
     t.add_argument("--lr-milestones", type=int, nargs="*", default=[20, 75], help="epochs where lr drops")
     t.add_argument("--max-minutes", type=float, default=None, help="stop cleanly after this long (default: no limit)")
     t.add_argument("--seed", type=int, default=0, help="seed of initialisation, split and batch order")
@@ -370,7 +371,7 @@ def _cmd_learning(args) -> int:
                         f"(cosim augment {args.data} --out AUG)")
     milestones = tuple(args.lr_milestones)
     factors = tuple(10.0 ** -(i + 1) if i < 1 else 10.0 ** -3 for i in range(len(milestones)))
-    cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone,
+    cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone, lr=args.lr,
                       lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
                       seed=args.seed, num_threads=args.threads, device=args.device,
                       init_from=None if args.init is None else str(args.init))

@@ -313,6 +313,12 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
     data_sha = manifest_sha256(data_dir)
+    init = None
+    if config.init_from is not None:  # checked before anything is written or the (slow) data loads
+        init = load_checkpoint(config.init_from, kind)
+        made = _Task(kind, config).make().config()
+        if init.model.config() != made:
+            raise CheckpointError(f"{init.path}: --init is a {init.model.config()} model; this run trains {made}")
     from cosim.outputs import open_folder
 
     open_folder(out_dir, "train")  # new, empty or an earlier training run (cosim.outputs)
@@ -325,13 +331,8 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
             return _result_from_payload(kind, out_dir, resume, config)
 
     task = _Task(kind, config)
-    init = None
-    if resume is None and config.init_from is not None:  # checked before the (slow) data loading
-        init = load_checkpoint(config.init_from, kind)
-        if init.model.config() != task.make().config():
-            raise CheckpointError(f"{init.path}: --init is a {init.model.config()['class']} "
-                                  f"{init.model.config().get('backbone', '')} model; this run trains "
-                                  f"{task.make().config()}")
+    if resume is not None:
+        init = None  # a resumed run continues from its own checkpoint
     arrays = load_arrays(data_dir, keys=task.keys, identity_only=not config.augmented_for(kind), manifest=manifest)
     n_all = len(arrays["episode"])
     if n_all < 2:

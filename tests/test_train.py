@@ -165,6 +165,7 @@ def test_init_from_starts_at_the_given_weights_and_refuses_another_shape(data, t
         control = train("control", data, tmp_path / "ctl", TrainConfig(epochs=1, **FAST), progress=False)
         train("pose", data, tmp_path / "bad", TrainConfig(epochs=1, init_from=str(control.checkpoint), **FAST),
               progress=False)
+    assert not (tmp_path / "bad").exists()  # refused before anything is written
     with pytest.raises(CheckpointError, match="this run trains"):
         train("pose", data, tmp_path / "bad2", TrainConfig(epochs=1, init_from=str(pose_run.checkpoint),
                                                             **dict(FAST, backbone="alexnet")), progress=False)
