@@ -329,8 +329,9 @@ def _cmd_learning(args) -> int:
         from .outputs import open_folder
 
         for src in args.folder:  # before anything is written
-            if read_manifest(src).kind != "cosim-augmented":
-                raise UserError(f"{src}: a {read_manifest(src).kind} dataset; merge reads what cosim augment writes")
+            kind = read_manifest(src).kind
+            if kind != "cosim-augmented":
+                raise UserError(f"{src}: a {kind} dataset; merge reads what cosim augment writes")
         if any(Path(src).resolve() == args.out.resolve() for src in args.folder):
             raise UserError(f"--out {args.out}: is one of the folders to merge")
         open_folder(args.out, "merge")

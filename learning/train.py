@@ -313,10 +313,11 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
     data_dir, out_dir = Path(data_dir), Path(out_dir)
     manifest = read_manifest(data_dir)
     data_sha = manifest_sha256(data_dir)
+    task = _Task(kind, config)
     init = None
     if config.init_from is not None:  # checked before anything is written or the (slow) data loads
         init = load_checkpoint(config.init_from, kind)
-        made = _Task(kind, config).make().config()
+        made = task.make().config()
         if init.model.config() != made:
             raise CheckpointError(f"{init.path}: --init is a {init.model.config()} model; this run trains {made}")
     from cosim.outputs import open_folder
@@ -330,9 +331,6 @@ def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), pro
         if done and (out_dir / "metrics.json").is_file() and best_path.is_file():
             return _result_from_payload(kind, out_dir, resume, config)
 
-    task = _Task(kind, config)
-    if resume is not None:
-        init = None  # a resumed run continues from its own checkpoint
     arrays = load_arrays(data_dir, keys=task.keys, identity_only=not config.augmented_for(kind), manifest=manifest)
     n_all = len(arrays["episode"])
     if n_all < 2:
@@ -382,7 +380,7 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
     history: list[dict] = []
     best_val, best_epoch = math.inf, 0
     start_epoch, start_batch, partial = 0, 0, (0.0, 0)
-    if resume is None and init is not None:
+    if resume is None and init is not None:  # a resumed run continues from its own checkpoint instead
         model.load_state_dict(init.model.state_dict())  # weights and the normalisation they were trained with
     if resume is not None:
         model.load_state_dict(resume["model_state"])
@@ -631,6 +629,9 @@ def _write_curves(path: Path, history: list, kind: str, config: TrainConfig) -> 
         if m < max(epochs, default=0):
             ax.axvline(m + 0.5, color="0.7", linestyle=":", linewidth=1)
     ax.set_yscale("log")
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # epochs are whole numbers
     ax.set_xlabel("epoch")
     ax.set_ylabel("MSE (standardised targets)")
     name = f"PoseCNN ({config.backbone})" if kind == "pose" else "ControlMLP"
