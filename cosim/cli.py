@@ -94,6 +94,9 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--driver", default=None, metavar="CHECKPOINT_DIR",
                    help="a learned policy drives (pose/ and control/ inside); the MPC labels (DAgger-style) "
                         "(default: the MPC drives)")
+    c.add_argument("--driver-track", action="store_true",
+                   help="the learned driver holds its pose where the camera cannot see the target "
+                        "(controller.policy.track, docs/learning.md)")
     c.add_argument("--backend", choices=["local", "ray"], default="local",
                    help="where episodes run: local processes or Ray")
     c.add_argument("--label-source", choices=["ground_truth", "lidar"], default=None,
@@ -312,7 +315,7 @@ def _cmd_learning(args) -> int:
 
         result = collect(args.suite, args.out, workers=args.workers, every_frames=args.every, driver=args.driver,
                          backend=args.backend, progress=not args.no_progress, label_source=args.label_source,
-                         depth_source=args.depth_source)
+                         depth_source=args.depth_source, driver_track=args.driver_track)
         print(json.dumps(result))
         return 0 if not result["failed"] else 1
     if args.command == "data":

@@ -120,6 +120,14 @@ class PolicyConfig:
 
     pose: str = ""
     control: str = ""
+    # Not in the paper: where the camera cannot see the target (outside ±track_fov_deg) or the PoseCNN's
+    # pose jumps farther than track_gate_m from the prediction, the MLP is given the predicted pose
+    # (learning/pose_track.py; docs/learning.md).
+    track: bool = False
+    track_fov_deg: float = 47.0  # half-angle of the policy crop (600 of 1200 px at the 130° camera)
+    track_gate_m: float = 3.0
+    track_reacquire_s: float = 0.5  # disagreement inside the field of view before the PoseCNN wins
+    track_max_coast_s: float = 5.0  # prediction outside the field of view before the PoseCNN wins
 
     def required_views(self) -> tuple[str, ...]:
         return ("policy",) if self.pose else ()
@@ -127,6 +135,8 @@ class PolicyConfig:
     def check_in_use(self) -> None:
         if not self.control:
             raise FieldError("control", "controller.type 'policy' needs a ControlMLP checkpoint (policy.control)")
+        if self.track and not self.pose:
+            raise FieldError("track", "needs policy.pose (the PoseCNN): with a perceived pose there is nothing to hold")
 
 
 @dataclass(frozen=True)
@@ -751,6 +761,8 @@ FIELD_RANGES: dict[str, dict[str, str]] = {
     "MetricsConfig": {"lost_distance_m": "(0, 1000]", "lost_ego_speed_mps": "[0, 50]",
                       "lost_target_speed_mps": "[0, 50]", "max_lost_frames": "[1, 1000000]"},
     "OutputConfig": {"dataset_every_frames": "[1, 100000]"},
+    "PolicyConfig": {"track_fov_deg": "(0, 180]", "track_gate_m": "(0, 100]", "track_reacquire_s": "[0, 60]",
+                     "track_max_coast_s": "(0, 600]"},
     "MPCConfig": {"trail_spacing_m": "(0, 10]", "trail_lateral_weight": "[0, 1000000]",
                   "relinearise_yaw_rad": "[0, 10]", "horizon_steps": "[1, 100]", "dt_s": "[0.01, 1]",
                   "safe_distance_gain_per_mps": "[0, 10]", "heading_blend": "[0, 10]",

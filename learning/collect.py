@@ -205,12 +205,16 @@ def read_frames(shard: dict, i: int) -> dict:
 # ------------------------------------------------------------------------------------------ collect
 
 def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = None,
-                     label_source: Optional[str] = None, depth_source: Optional[str] = None):
+                     label_source: Optional[str] = None, depth_source: Optional[str] = None,
+                     driver_track: bool = False):
     """The scenario as collection runs it: cameras on, dataset recording, an MPC expert if needed.
 
     label_source 'lidar': the MPC sees the LiDAR detector's target (perception.type lidar, the LiDAR
     on); 'ground_truth': SUMO's; None: as the scenario says. depth_source: 'ground_truth' | 'sgbm'
-    (None: the scenario's output.dataset_depth_source)."""
+    (None: the scenario's output.dataset_depth_source). driver_track: the learned driver holds its
+    pose by prediction where the camera cannot see the target (controller.policy.track)."""
+    if driver_track and not driver:
+        raise UserError("--driver-track needs --driver (a learned policy that drives)")
     views = COLLECT_VIEWS + (("policy",) if driver else ())  # a learned driver sees the main crop, as trained
     cam = replace(scenario.sensors.camera, enabled=True, views=views, policy_from_main=bool(driver))
     sensors = scenario.sensors.with_section("camera", cam)
@@ -230,7 +234,8 @@ def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = No
         from .policy import resolve_policy_checkpoints
 
         pose, control = resolve_policy_checkpoints(driver)
-        data["controller"] = {"type": "policy", "policy": {"pose": str(pose), "control": str(control)}}
+        data["controller"] = {"type": "policy", "policy": {"pose": str(pose), "control": str(control),
+                                                           "track": bool(driver_track)}}
         data["expert"] = {"type": "mpc", "mpc": s.controller.to_dict().get("mpc", {})}
     elif s.controller.type != "mpc" and not s.expert.enabled:
         data["expert"] = {"type": "mpc"}
@@ -239,7 +244,8 @@ def collect_scenario(scenario, every_frames: int = 1, driver: Optional[str] = No
 
 def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver: Optional[str] = None,
             backend: str = "local", ray_address: Optional[str] = None, progress: bool = True,
-            label_source: Optional[str] = None, depth_source: Optional[str] = None) -> dict:
+            label_source: Optional[str] = None, depth_source: Optional[str] = None,
+            driver_track: bool = False) -> dict:
     """Run the suite's episodes as collection episodes; write DATA/manifest.json. Resumable."""
     from cosim import __version__
     from cosim.batch.driver import run_suite
@@ -252,7 +258,7 @@ def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver
     suite = load_suite(suite_path)
     specs = []
     for spec in suite.episodes:
-        s = collect_scenario(spec.scenario, every_frames, driver, label_source, depth_source)
+        s = collect_scenario(spec.scenario, every_frames, driver, label_source, depth_source, driver_track)
         specs.append(replace(spec, scenario=s, config_hash=config_hash(s)))
     suite = replace(suite, episodes=tuple(specs))
     out = Path(out_dir)
@@ -279,7 +285,7 @@ def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver
     manifest.extra.update(
         suite=str(suite_path), code_version=__version__, label_source=label_source,
         depth_source=suite.episodes[0].scenario.output.dataset_depth_source,
-        driver=driver or "mpc", every_frames=every_frames, camera=_camera_dict(suite.episodes[0].scenario),
+        driver=driver or "mpc", driver_track=bool(driver_track), every_frames=every_frames, camera=_camera_dict(suite.episodes[0].scenario),
         bytes_per_frame=round(total_bytes / max(1, manifest.n)), failed_episodes=result.n_failed,
         command=" ".join(sys.argv) if sys.argv and sys.argv[0].endswith("cosim") else "")
     write_manifest(out, manifest)

@@ -27,6 +27,7 @@ from cosim.errors import ScenarioError
 from cosim.world import Observation, VehicleState, WorldSnapshot
 
 from .dataset import pose_in_world, target_pose_in_ego
+from .pose_track import PoseTrack
 
 POLICY_IMAGE_KEY = "policy"
 DEFAULT_NUM_THREADS = 1
@@ -163,11 +164,17 @@ class PolicyController(_LearnedController):
 
     def __init__(self, pose_checkpoint, control_checkpoint, *, throttle_bounds: Sequence[float] = (0.0, 1.0),
                  steer_bounds: Sequence[float] = (-1.0, 1.0), image_key: str = POLICY_IMAGE_KEY,
-                 num_threads: Optional[int] = DEFAULT_NUM_THREADS):
+                 num_threads: Optional[int] = DEFAULT_NUM_THREADS, track: Optional[PoseTrack] = None):
         super().__init__(throttle_bounds, steer_bounds)
         _set_threads(num_threads)
         self.pose = _PoseRunner(_load(pose_checkpoint, "pose"), image_key)
         self.control = _ControlRunner(_load(control_checkpoint, "control"))
+        self.track = track  # None: the PoseCNN's pose every step, as in the paper
+
+    def reset(self) -> None:
+        super().reset()
+        if self.track is not None:
+            self.track.reset()
 
     @classmethod
     def from_checkpoint(cls, path, model=None, **kwargs) -> "PolicyController":
@@ -184,14 +191,23 @@ class PolicyController(_LearnedController):
         v_ego = float(obs.ego.v)
         pose_t = self.pose(image, v_ref, v_ego)
         t1 = time.perf_counter()
+        tracked = None
+        if self.track is not None:
+            ego = obs.ego
+            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, pose_t[0].tolist(), v_ref)
+            if not tracked.measured:
+                pose_t = np.array([tracked.x, tracked.y, tracked.yaw], dtype=np.float32)
         raw = self.control(pose_t, v_ref, v_ego)
         t2 = time.perf_counter()
-        pose = pose_t[0].numpy()
+        pose = pose_t[0].numpy() if tracked is None or tracked.measured else pose_t
         control = self._control(raw)
         self._info = {"pose_x_m": float(pose[0]), "pose_y_m": float(pose[1]), "pose_yaw_rad": float(pose[2]),
                       "raw_throttle": float(raw[0]), "raw_steer": float(raw[1]), "v_ref_mps": v_ref,
                       "v_ref_known": known, "cnn_ms": (t1 - t0) * 1e3, "mlp_ms": (t2 - t1) * 1e3,
                       "infer_ms": (time.perf_counter() - t0) * 1e3}
+        if tracked is not None:  # pose_* above is what the MLP was given
+            self._info.update({"track_measured": float(tracked.measured), "track_coast_s": tracked.coast_s,
+                               "track_bearing_deg": tracked.bearing_deg})
         return control
 
 

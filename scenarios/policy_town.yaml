@@ -11,6 +11,9 @@ controller:
   policy:
     pose: ../models/policy_warp/pose.pt        # empty: ground-truth pose -> ControlMLP
     control: ../models/policy_warp/control.pt
+    # not in the paper: hold the pose by prediction where the camera cannot see the target (U-turns,
+    # sharp turns); chosen on validation seeds, results/policy_warp/README.md
+    track: true
 sensors:
   camera:
     enabled: true

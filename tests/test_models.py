@@ -310,6 +310,40 @@ def test_policy_controller_feeds_v_ref_and_v_ego_and_rejects_a_missing_image():
         ctrl.act(bad)
 
 
+class _RecordingControl(_StubControl):
+    def __init__(self, out):
+        super().__init__(out)
+        self.poses = []
+
+    def forward(self, pose, speeds):
+        self.poses.append(pose.clone())
+        return self.out.clone()
+
+
+def test_policy_controller_with_a_track_gives_the_mlp_the_held_pose_after_a_jump():
+    from cosim.learning.pose_track import PoseTrack
+
+    pose, control = _StubPose([12.0, 0.0, 0.0]), _RecordingControl([0.3, 0.0])
+    ctrl = PolicyController(pose, control, num_threads=None, track=PoseTrack(gate_m=3.0))
+    base = _obs()
+    still = EgoState(x=0.0, y=0.0, yaw=0.0, v=0.0)
+
+    def at(t):
+        return Observation(frame=int(round(t * 10)), time_s=t, ego=still, target_estimate=None, images=base.images)
+
+    ctrl.act(at(0.0))
+    pose.pose = torch.tensor([[12.0, -6.0, 0.0]])  # the CNN's pose jumps 6 m sideways
+    ctrl.act(at(0.1))
+    # the target's speed is unknown: the ego's own (0) is the fallback, so the held pose stands still
+    assert control.poses[-1].flatten().tolist() == pytest.approx([12.0, 0.0, 0.0])
+    info = ctrl.info()
+    assert info["track_measured"] == 0.0 and info["pose_y_m"] == pytest.approx(0.0)
+    ctrl.reset()  # a new episode: the track starts from the first pose again
+    ctrl.act(at(0.0))
+    assert control.poses[-1].flatten().tolist() == pytest.approx([12.0, -6.0, 0.0])
+    assert ctrl.info()["track_measured"] == 1.0
+
+
 def test_control_only_controller_uses_the_ground_truth_relative_pose():
     ctrl = ControlOnlyController(_StubControl([0.3, 0.2]), num_threads=None)
     assert ctrl.act(_obs()) == Control(throttle=pytest.approx(0.3), steer=pytest.approx(0.2))

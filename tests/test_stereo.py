@@ -119,6 +119,21 @@ def test_collect_scenario_sets_the_label_and_depth_sources():
     assert plain.output.dataset_depth_source == "ground_truth"
 
 
+def test_collect_scenario_with_a_learned_driver_and_its_track():
+    from cosim.errors import UserError
+    from cosim.learning.collect import collect_scenario
+    from cosim.scenario import scenario_from_dict
+
+    base = scenario_from_dict({"name": "c", "network": "roundabout", "duration_s": 2.0})
+    models = REPO / "models" / "policy_warp"
+    for track in (False, True):
+        s = collect_scenario(base, 5, driver=str(models), driver_track=track)
+        assert s.controller.type == "policy" and s.controller.params.track is track
+        assert s.expert.type == "mpc" and "policy" in s.sensors.camera.views
+    with pytest.raises(UserError, match="--driver-track needs --driver"):
+        collect_scenario(base, 5, driver_track=True)
+
+
 @pytest.mark.gl
 def test_collect_with_lidar_labels_and_sgbm_depth(tmp_path):
     """A 1.5 s collection: SGBM depth stored with GT beside it; pose labels from the LiDAR track."""

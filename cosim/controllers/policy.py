@@ -15,7 +15,13 @@ def make_policy(config, context):
         raise UserError(f"controller.type 'policy' needs torch, which cannot be imported ({exc}); reinstall with: pip install -e .") from None
     bounds = {"throttle_bounds": tuple(context.model.throttle_bounds), "steer_bounds": tuple(context.model.steer_bounds)}
     if config.pose:
-        return LearnedController(PolicyController(config.pose, config.control, **bounds))
+        track = None
+        if config.track:
+            from cosim.learning.pose_track import PoseTrack
+
+            track = PoseTrack(config.track_fov_deg, config.track_gate_m, config.track_reacquire_s,
+                              config.track_max_coast_s)
+        return LearnedController(PolicyController(config.pose, config.control, track=track, **bounds))
     return LearnedController(ControlOnlyController(config.control, **bounds))
 
 
