@@ -164,6 +164,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="auto: a GPU when torch sees one, else the CPU (deterministic there) (default auto)")
     t.add_argument("--init", type=Path, default=None, metavar="CHECKPOINT",
                    help="start from these weights (same model kind and backbone): fine-tuning (default: random)")
+    t.add_argument("--balance-yaw", action="store_true",
+                   help="weight training samples against how common their target yaw is: rare large yaws "
+                        "(U-turns) count for more (TrainConfig.balance_yaw; not in the paper)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar or lines on stderr")
 
     rp = sub.add_parser("reproduce", help="the paper's comparison end to end: collect, augment, train, evaluate, "
@@ -378,7 +381,7 @@ def _cmd_learning(args) -> int:
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone, lr=args.lr,
                       lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
                       seed=args.seed, num_threads=args.threads, device=args.device,
-                      init_from=None if args.init is None else str(args.init))
+                      init_from=None if args.init is None else str(args.init), balance_yaw=args.balance_yaw)
     result = train(args.kind, args.data, args.out, cfg, progress=not args.no_progress)
     print(json.dumps(result.__dict__ if hasattr(result, "__dict__") else result, default=str))
     return 0

@@ -74,6 +74,10 @@ class TrainConfig:
     # Start from these weights (a checkpoint file or training folder of the same kind and shape), with
     # their input/output normalisation: fine-tuning, e.g. a DAgger round on aggregated data.
     init_from: Optional[str] = None
+    # Draw each epoch's training samples with replacement, weighted against how common their target
+    # yaw is (|yaw| in YAW_BINS bins over [0, pi]; a bin's weight is count(commonest) / count(bin), at
+    # most YAW_MAX_WEIGHT): rare large relative yaws (U-turns, sharp turns) count for more. Not in the paper.
+    balance_yaw: bool = False
 
     def __post_init__(self):
         for name in ("lr_milestones_epochs", "lr_factors"):
@@ -109,6 +113,8 @@ class TrainConfig:
             raise FieldError("use_augmented", f"must be true, false or null, got {self.use_augmented!r}")
         if not (isinstance(self.checkpoint_minutes, (int, float)) and self.checkpoint_minutes >= 0):
             raise FieldError("checkpoint_minutes", f"must be >= 0, got {self.checkpoint_minutes!r}")
+        if not isinstance(self.balance_yaw, bool):
+            raise FieldError("balance_yaw", f"must be true or false, got {self.balance_yaw!r}")
         if self.init_from is not None:
             if isinstance(self.init_from, Path):
                 object.__setattr__(self, "init_from", str(self.init_from))
@@ -264,6 +270,18 @@ def _save(path: Path, payload: dict) -> None:
 # -------------------------------------------------------------------------------------------- train
 
 
+YAW_BINS = 12  # 15 degrees each
+YAW_MAX_WEIGHT = 20.0
+
+
+def yaw_balance_weights(yaw: np.ndarray, bins: int = YAW_BINS, max_weight: float = YAW_MAX_WEIGHT) -> np.ndarray:
+    """Per-sample weights for `balance_yaw`: count(commonest bin) / count(own bin), at most max_weight."""
+    idx = np.minimum((np.abs(np.asarray(yaw, dtype=np.float64)) / math.pi * bins).astype(np.int64), bins - 1)
+    counts = np.bincount(idx, minlength=bins).astype(np.float64)
+    per_bin = np.minimum(counts.max() / np.maximum(counts, 1.0), max_weight)
+    return per_bin[idx]
+
+
 class _Task:
     """What differs between the two kinds: which arrays, which model, which tensors go in and out."""
 
@@ -376,6 +394,9 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
     n_train, bs = len(train_ds), config.batch_size
     drop_last = n_train % bs == 1  # a batch of one breaks BatchNorm
     n_batches = n_train // bs if drop_last else math.ceil(n_train / bs)
+    weights = None
+    if config.balance_yaw:
+        weights = torch.as_tensor(yaw_balance_weights(np.asarray(arrays["pose"])[train_idx, 2]), dtype=torch.float64)
 
     history: list[dict] = []
     best_val, best_epoch = math.inf, 0
@@ -429,7 +450,11 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
             for group in optimizer.param_groups:
                 group["lr"] = lr
             gen = torch.Generator().manual_seed(config.seed * 1_000_003 + epoch)
-            batches = list(BatchSampler(RandomSampler(train_ds, generator=gen), bs, drop_last=drop_last))
+            if weights is None:
+                batches = list(BatchSampler(RandomSampler(train_ds, generator=gen), bs, drop_last=drop_last))
+            else:
+                order = torch.multinomial(weights, n_train, replacement=True, generator=gen).tolist()
+                batches = [order[i:i + bs] for i in range(0, n_batches * bs, bs)]
             first = start_batch if epoch == start_epoch else 0
             loss_sum, seen = partial if epoch == start_epoch else (0.0, 0)
             loader = DataLoader(train_ds, batch_sampler=batches[first:], collate_fn=ds_mod.collate_batch,

@@ -8,6 +8,7 @@ set:
   name: policy_eval_gt_pose
   duration_s: 100.0
   controller.policy.pose: ""
+  controller.policy.track: false  # nothing to hold: the pose is the ground truth
   sensors.camera.enabled: false
 matrix:
   network: [roundabout, roundabout2, grid, town, "sumo:A10KW", "sumo:DRT"]

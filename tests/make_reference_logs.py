@@ -13,6 +13,25 @@ REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "tests" / "data" / "reference_logs.json"
 
 
+def machine() -> str:
+    """What the logs' last bits depend on: the CPU (its SIMD paths in BLAS, the solver and torch) and
+    the numeric libraries. Logs are byte-identical for a seed on one such machine, not across them."""
+    import platform
+
+    import numpy
+    import torch
+
+    model = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{platform.machine()} {model or platform.processor()} numpy {numpy.__version__} torch {torch.__version__}"
+
+
 def digests(path: Path) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         cosim.run(cosim.load_scenario(path), Path(tmp) / "o")
@@ -25,7 +44,7 @@ def digests(path: Path) -> dict:
 
 def main() -> None:
     about = json.loads(OUT.read_text())["_about"] if OUT.exists() else ""
-    out = {"_about": about}
+    out = {"_about": about, "_machine": machine()}
     for path in sorted((REPO / "scenarios").glob("*.yaml")):
         out[path.name] = digests(path)
         print(path.name, out[path.name]["log_sha256"][:12], flush=True)

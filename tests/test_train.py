@@ -265,3 +265,24 @@ def test_policy_runs_from_trained_checkpoints(data, tmp_path, pose_run):
     spec.write_text(json.dumps({"pose": str(pose_run.best), "control": "policy/control/best.pt"}))
     assert PolicyController.from_checkpoint(spec).act(_obs()) is not None
     assert control.best.is_file()
+
+
+def test_yaw_balance_weights_favour_rare_yaws_up_to_the_cap():
+    yaw = np.array([0.0] * 90 + [math.pi / 2] * 10 + [-3.0])  # bins 0, 6 and 11
+    w = T.yaw_balance_weights(yaw)
+    assert w[:90].tolist() == [1.0] * 90 and w[90:100].tolist() == [9.0] * 10
+    assert w[100] == T.YAW_MAX_WEIGHT  # 90 / 1, capped
+    assert T.yaw_balance_weights(np.array([math.pi, -math.pi]), bins=4).tolist() == [1.0, 1.0]  # the last bin
+
+
+def test_balanced_training_is_deterministic_and_draws_another_order(data, tmp_path):
+    cfg = TrainConfig(epochs=3, balance_yaw=True, **FAST)
+    a = train("control", data, tmp_path / "a", cfg, progress=False)
+    b = train("control", data, tmp_path / "b", cfg, progress=False)
+    assert _states_equal(tmp_path / "a" / "best.pt", tmp_path / "b" / "best.pt")
+    assert a.history[-1]["train_loss"] < a.history[0]["train_loss"]
+    plain = train("control", data, tmp_path / "c", TrainConfig(epochs=3, **FAST), progress=False)
+    assert not _states_equal(tmp_path / "a" / "best.pt", tmp_path / "c" / "best.pt")
+    assert load_checkpoint(tmp_path / "a" / "best.pt", "control").payload["train_config"]["balance_yaw"] is True
+    with pytest.raises(FieldError, match="balance_yaw"):
+        TrainConfig(balance_yaw="yes")
