@@ -285,7 +285,8 @@ def collect(suite_path, out_dir, workers: int = 1, every_frames: int = 1, driver
     manifest.extra.update(
         suite=str(suite_path), code_version=__version__, label_source=label_source,
         depth_source=suite.episodes[0].scenario.output.dataset_depth_source,
-        driver=driver or "mpc", driver_track=bool(driver_track), every_frames=every_frames, camera=_camera_dict(suite.episodes[0].scenario),
+        driver=driver or "mpc", driver_track=bool(driver_track), every_frames=every_frames,
+        camera=_camera_dict(suite.episodes[0].scenario),
         bytes_per_frame=round(total_bytes / max(1, manifest.n)), failed_episodes=result.n_failed,
         command=" ".join(sys.argv) if sys.argv and sys.argv[0].endswith("cosim") else "")
     write_manifest(out, manifest)

@@ -191,15 +191,14 @@ class PolicyController(_LearnedController):
         v_ego = float(obs.ego.v)
         pose_t = self.pose(image, v_ref, v_ego)
         t1 = time.perf_counter()
-        tracked = None
+        pose, mlp_input, tracked = pose_t[0].numpy(), pose_t, None
         if self.track is not None:
             ego = obs.ego
-            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, pose_t[0].tolist(), v_ref)
+            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, pose.tolist(), v_ref)
             if not tracked.measured:
-                pose_t = np.array([tracked.x, tracked.y, tracked.yaw], dtype=np.float32)
-        raw = self.control(pose_t, v_ref, v_ego)
+                pose = mlp_input = np.array([tracked.x, tracked.y, tracked.yaw], dtype=np.float32)
+        raw = self.control(mlp_input, v_ref, v_ego)
         t2 = time.perf_counter()
-        pose = pose_t[0].numpy() if tracked is None or tracked.measured else pose_t
         control = self._control(raw)
         self._info = {"pose_x_m": float(pose[0]), "pose_y_m": float(pose[1]), "pose_yaw_rad": float(pose[2]),
                       "raw_throttle": float(raw[0]), "raw_steer": float(raw[1]), "v_ref_mps": v_ref,
