@@ -125,6 +125,13 @@ def _parser() -> argparse.ArgumentParser:
     a.add_argument("--yaw-std", type=float, default=0.05, help="rad, std of each view's yaw offset (released: 0.05)")
     a.add_argument("--longitudinal-std", type=float, default=2.0 / 3.0,
                    help="m, std of each view's forward offset (released: 2/3)")
+    a.add_argument("--edge-views", type=int, default=0,
+                   help="of each frame's non-identity views, this many turn the ego to put the target near the "
+                        "crop's edge (not in the paper; default 0)")
+    a.add_argument("--edge-bearing", type=float, nargs=2, default=(30.0, 50.0), metavar=("LO", "HI"),
+                   help="deg, the edge views' target bearing is drawn from U(LO, HI) (default 30 50)")
+    a.add_argument("--edge-max-yaw", type=float, default=0.3,
+                   help="rad, the largest turn of an edge view (default 0.3: the crop stays inside the frame)")
     a.add_argument("--seed", type=int, default=0, help="seed of the view sampling")
     a.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
     a.add_argument("--depth-source", choices=["stored", "sgbm", "ground_truth"], default="stored",
@@ -167,6 +174,9 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--balance-yaw", action="store_true",
                    help="weight training samples against how common their target yaw is: rare large yaws "
                         "(U-turns) count for more (TrainConfig.balance_yaw; not in the paper)")
+    t.add_argument("--wrap-yaw", action="store_true",
+                   help="pose: square the yaw error wrapped into [-pi, pi), so that a target facing the ego "
+                        "(yaw near +-pi) is not pulled towards 0 (TrainConfig.wrap_yaw; not in the paper)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar or lines on stderr")
 
     rp = sub.add_parser("reproduce", help="the paper's comparison end to end: collect, augment, train, evaluate, "
@@ -354,10 +364,13 @@ def _cmd_learning(args) -> int:
         try:
             cfg = AugmentConfig(views_fast=args.views_fast, views_slow=args.views_slow,
                                 lateral_step_m=args.lateral_step, yaw_std_rad=args.yaw_std,
-                                longitudinal_std_m=args.longitudinal_std)
+                                longitudinal_std_m=args.longitudinal_std, edge_views=args.edge_views,
+                                edge_bearing_deg=tuple(args.edge_bearing), edge_max_yaw_rad=args.edge_max_yaw)
         except FieldError as exc:
             flag = {"views_fast": "--views-fast", "views_slow": "--views-slow", "lateral_step_m": "--lateral-step",
-                    "yaw_std_rad": "--yaw-std", "longitudinal_std_m": "--longitudinal-std"}.get(exc.field, exc.field)
+                    "yaw_std_rad": "--yaw-std", "longitudinal_std_m": "--longitudinal-std",
+                    "edge_views": "--edge-views", "edge_bearing_deg": "--edge-bearing",
+                    "edge_max_yaw_rad": "--edge-max-yaw"}.get(exc.field, exc.field)
             raise UserError(f"{flag}: {exc.detail}") from None
         print(json.dumps(augment_dataset(args.data, args.out, args.method, cfg, seed=args.seed,
                                           workers=args.workers, depth_source=args.depth_source,
@@ -381,7 +394,8 @@ def _cmd_learning(args) -> int:
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, backbone=args.backbone, lr=args.lr,
                       lr_milestones_epochs=milestones, lr_factors=factors, max_minutes=args.max_minutes,
                       seed=args.seed, num_threads=args.threads, device=args.device,
-                      init_from=None if args.init is None else str(args.init), balance_yaw=args.balance_yaw)
+                      init_from=None if args.init is None else str(args.init), balance_yaw=args.balance_yaw,
+                      wrap_yaw=args.wrap_yaw)
     result = train(args.kind, args.data, args.out, cfg, progress=not args.no_progress)
     print(json.dumps(result.__dict__ if hasattr(result, "__dict__") else result, default=str))
     return 0

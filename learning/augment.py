@@ -74,6 +74,11 @@ class AugmentConfig:
     replaced by the identity.
     Longitudinal ~ N(0, longitudinal_std_m), yaw ~ N(0, yaw_std_rad). The last view is the identity
     when `identity_last`.
+
+    Not in the paper: `edge_views` of the non-identity views instead turn the ego so that the target
+    lands at a bearing drawn from U(edge_bearing_deg) (ego frame, on the side it already is), the turn
+    capped at `edge_max_yaw_rad`. Views of a target at the crop's edge (±47°) are rare on the trajectory,
+    and the closed loop meets them in tight turns. The cap keeps the crop inside the 130° frame.
     """
 
     views_fast: int = 32
@@ -85,6 +90,9 @@ class AugmentConfig:
     yaw_std_rad: float = 0.05
     lateral_layout: str = "centred"  # "centred" | "released"
     identity_last: bool = True
+    edge_views: int = 0  # of the non-identity views: yaw chosen to put the target near the crop's edge
+    edge_bearing_deg: tuple[float, float] = (30.0, 50.0)
+    edge_max_yaw_rad: float = 0.3  # (130° - 94°) / 2 = 18° = 0.31 rad of frame beyond the crop
 
     def __post_init__(self):
         for name in ("views_fast", "views_slow"):
@@ -101,6 +109,21 @@ class AugmentConfig:
             raise FieldError("lateral_layout", f"must be 'centred' or 'released', got {self.lateral_layout!r}")
         if not isinstance(self.identity_last, bool):
             raise FieldError("identity_last", f"must be true or false, got {self.identity_last!r}")
+        ev = self.edge_views
+        if isinstance(ev, bool) or not isinstance(ev, (int, np.integer)) or ev < 0:
+            raise FieldError("edge_views", f"must be an integer >= 0, got {ev!r}")
+        room = min(self.views_fast, self.views_slow) - (1 if self.identity_last else 0)
+        if ev > room:
+            raise FieldError("edge_views", f"must be <= {room} (the non-identity views of the smaller view count), "
+                                           f"got {ev}")
+        eb = self.edge_bearing_deg
+        if (not isinstance(eb, tuple) or len(eb) != 2
+                or not all(isinstance(b, (int, float)) and not isinstance(b, bool) and math.isfinite(b) for b in eb)
+                or not 0 <= eb[0] <= eb[1] < 90):
+            raise FieldError("edge_bearing_deg", f"must be two angles 0 <= lo <= hi < 90 (deg), got {eb!r}")
+        m = self.edge_max_yaw_rad
+        if isinstance(m, bool) or not isinstance(m, (int, float)) or not 0 < m <= math.pi / 2:
+            raise FieldError("edge_max_yaw_rad", f"must be in (0, pi/2] rad, got {m!r}")
 
     def views_for(self, target_speed_mps: float) -> int:
         return int(self.views_fast if float(target_speed_mps) > self.fast_speed_mps else self.views_slow)
@@ -143,8 +166,10 @@ class WarpConfig:
 
 # ====================================================================== sampling and labels
 def sample_offsets(rng: np.random.Generator, target_speed_mps: float,
-                   config: Optional[AugmentConfig] = None) -> np.ndarray:
-    """(K, 3) offsets (dx_m forward, dy_m left, dyaw_rad) of one frame; K by the target's speed."""
+                   config: Optional[AugmentConfig] = None, pose_ref_in_ego=None) -> np.ndarray:
+    """(K, 3) offsets (dx_m forward, dy_m left, dyaw_rad) of one frame; K by the target's speed.
+
+    `pose_ref_in_ego` (x, y, yaw), the frame's label, is needed only for `config.edge_views`."""
     if not isinstance(rng, np.random.Generator):
         raise FieldError("rng", f"must be a numpy.random.Generator, got {type(rng).__name__}")
     if not math.isfinite(float(target_speed_mps)):
@@ -162,6 +187,17 @@ def sample_offsets(rng: np.random.Generator, target_speed_mps: float,
     out = np.stack([longitudinal, lateral, yaw], axis=1)
     if cfg.identity_last:
         out[-1] = 0.0
+    if cfg.edge_views:  # drawn after the rest, so that edge_views = 0 keeps the released sampling's numbers
+        if pose_ref_in_ego is None:
+            raise FieldError("pose_ref_in_ego", "edge_views needs the frame's target pose")
+        px, py = (float(v) for v in np.asarray(pose_ref_in_ego, float)[:2])
+        n = k - 1 if cfg.identity_last else k
+        idx = rng.choice(n, cfg.edge_views, replace=False)
+        lo, hi = np.radians(cfg.edge_bearing_deg)
+        want = rng.uniform(lo, hi, cfg.edge_views)
+        seen = np.arctan2(py - out[idx, 1], px - out[idx, 0])  # bearing from the shifted ego, before turning
+        side = np.where(seen != 0.0, np.sign(seen), rng.choice([-1.0, 1.0], cfg.edge_views))
+        out[idx, 2] = np.clip(seen - side * want, -cfg.edge_max_yaw_rad, cfg.edge_max_yaw_rad)
     return out
 
 

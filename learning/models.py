@@ -133,7 +133,11 @@ class PoseCNN(nn.Module):
         return self.head(torch.cat([f, self.speed_norm(speeds)], dim=1))
 
     def forward(self, image: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
-        return self.target_norm.inverse(self.forward_standardized(image, speeds))
+        pose = self.target_norm.inverse(self.forward_standardized(image, speeds))
+        yaw = pose[:, 2]
+        wrapped = torch.remainder(yaw + torch.pi, 2.0 * torch.pi) - torch.pi
+        # a heading: reported in [-pi, pi) (a model trained with wrap_yaw may go beyond); untouched inside
+        return torch.cat([pose[:, :2], torch.where(yaw.abs() < torch.pi, yaw, wrapped)[:, None]], dim=1)
 
 
 class ControlMLP(nn.Module):

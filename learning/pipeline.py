@@ -58,7 +58,11 @@ def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: 
     if depth_source not in ("stored", "sgbm", "ground_truth"):
         raise UserError(f"--depth-source: expected stored, sgbm or ground_truth, got {depth_source!r}")
     effective = stored if depth_source == "stored" else depth_source
-    settings = {"method": method, "seed": seed, "augment": dataclasses.asdict(cfg),
+    augment = dataclasses.asdict(cfg)
+    if not cfg.edge_views:  # keeps the keys (and so the finished shards) of runs before edge views
+        for name in ("edge_views", "edge_bearing_deg", "edge_max_yaw_rad"):
+            augment.pop(name)
+    settings = {"method": method, "seed": seed, "augment": augment,
                 "source_manifest_sha256": manifest_sha256(data_dir)}
     if effective != stored:  # the default keeps the keys (and so the finished shards) of earlier runs
         settings["depth_source"] = effective
@@ -142,7 +146,7 @@ def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: 
                 lat = float(camera.rig_lateral_m)
                 offsets = np.array([[0.0, lat, 0.0], [0.0, -lat, 0.0], [0.0, 0.0, 0.0]])
             else:
-                offsets = sample_offsets(rng, float(speed[0]), cfg) if method != "none" else np.zeros((1, 3))
+                offsets = sample_offsets(rng, float(speed[0]), cfg, pose) if method != "none" else np.zeros((1, 3))
             f = read_frames(shard, i)
             if method == "warp" and depth_source != "stored":
                 f["depth"] = _depth_of(f, depth_source, main.intrinsics.fx, camera.stereo_baseline_m, source_path)

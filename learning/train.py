@@ -78,6 +78,9 @@ class TrainConfig:
     # yaw is (|yaw| in YAW_BINS bins over [0, pi]; a bin's weight is count(commonest) / count(bin), at
     # most YAW_MAX_WEIGHT): rare large relative yaws (U-turns, sharp turns) count for more. Not in the paper.
     balance_yaw: bool = False
+    # Pose only: square the yaw residual wrapped into [-pi, pi) (the released loss squares the plain
+    # difference, so a target facing the ego, yaw near +-pi, is pulled towards 0). Not in the paper.
+    wrap_yaw: bool = False
 
     def __post_init__(self):
         for name in ("lr_milestones_epochs", "lr_factors"):
@@ -113,8 +116,9 @@ class TrainConfig:
             raise FieldError("use_augmented", f"must be true, false or null, got {self.use_augmented!r}")
         if not (isinstance(self.checkpoint_minutes, (int, float)) and self.checkpoint_minutes >= 0):
             raise FieldError("checkpoint_minutes", f"must be >= 0, got {self.checkpoint_minutes!r}")
-        if not isinstance(self.balance_yaw, bool):
-            raise FieldError("balance_yaw", f"must be true or false, got {self.balance_yaw!r}")
+        for name in ("balance_yaw", "wrap_yaw"):
+            if not isinstance(getattr(self, name), bool):
+                raise FieldError(name, f"must be true or false, got {getattr(self, name)!r}")
         if self.init_from is not None:
             if isinstance(self.init_from, Path):
                 object.__setattr__(self, "init_from", str(self.init_from))
@@ -289,6 +293,7 @@ class _Task:
         from .models import ControlMLP, PoseCNN
 
         self.kind = kind
+        self.wrap_yaw = kind == "pose" and config.wrap_yaw
         if kind == "pose":
             self.keys = ["image", "speeds", "pose", "episode", "identity"]
             self.target_key, self.names = "pose", POSE_NAMES
@@ -313,6 +318,17 @@ class _Task:
         if self.kind == "pose":
             return batch["image"], batch["speeds"]
         return batch["pose"], batch["speeds"]
+
+    def residual(self, model, batch: dict):
+        """Standardised prediction minus standardised target, the yaw's wrapped with `wrap_yaw`."""
+        import torch
+
+        residual = model.forward_standardized(*self.inputs(batch)) - model.target_norm(batch[self.target_key])
+        if not self.wrap_yaw:
+            return residual
+        std = model.target_norm.std[2]
+        yaw = torch.remainder(residual[:, 2] * std + math.pi, 2.0 * math.pi) - math.pi
+        return torch.cat([residual[:, :2], (yaw / std)[:, None]], dim=1)
 
 
 def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), progress: bool = True) -> TrainResult:
@@ -465,13 +481,12 @@ def _run(task: _Task, config: TrainConfig, arrays, train_idx, val_idx, norm, res
             b = first
             for batch in loader:
                 batch = _on(batch, device)
-                target = model.target_norm(batch[task.target_key])
-                pred = model.forward_standardized(*task.inputs(batch))
-                loss = torch.mean((pred - target) ** 2)
+                residual = task.residual(model, batch)
+                loss = torch.mean(residual ** 2)
                 optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 optimizer.step()
-                n = int(target.shape[0])
+                n = int(residual.shape[0])
                 loss_sum += float(loss.detach()) * n
                 seen += n
                 samples_this_call += n
@@ -593,10 +608,9 @@ def _val_loss(model, task: _Task, ds) -> float:
     total, n = 0.0, 0
     with torch.inference_mode():
         for batch in _batches(ds, _EVAL_BATCH, _param_device(model)):
-            target = model.target_norm(batch[task.target_key])
-            pred = model.forward_standardized(*task.inputs(batch))
-            total += float(torch.sum((pred - target) ** 2)) / target.shape[1]
-            n += int(target.shape[0])
+            residual = task.residual(model, batch)
+            total += float(torch.sum(residual ** 2)) / residual.shape[1]
+            n += int(residual.shape[0])
     model.train()
     return total / max(n, 1)
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -201,10 +202,41 @@ def test_sampling_is_deterministic_per_seed():
     assert (a == b).all() and not (a == c).all()
 
 
+def test_edge_views_put_the_target_at_the_drawn_bearing_and_leave_the_rest_unchanged():
+    from cosim.learning.augment import relabel
+
+    cfg = AugmentConfig(views_fast=10, views_slow=10, lateral_step_m=0.5, yaw_std_rad=0.1)
+    edge = dataclasses.replace(cfg, edge_views=4, edge_bearing_deg=(35.0, 45.0), edge_max_yaw_rad=1.0)
+    for pose in ([12.0, 5.0, 0.3], [9.0, -4.0, -1.0]):
+        plain = sample_offsets(np.random.default_rng(7), 8.0, cfg)
+        offs = sample_offsets(np.random.default_rng(7), 8.0, edge, pose)
+        changed = np.flatnonzero(offs[:, 2] != plain[:, 2])
+        assert len(changed) == 4 and 9 not in changed  # four non-identity views; the identity stays last
+        assert (offs[:, :2] == plain[:, :2]).all() and (offs[-1] == 0.0).all()
+        label = relabel(np.repeat(np.array(pose)[None], 10, 0), offs)
+        bearing = np.degrees(np.arctan2(label[changed, 1], label[changed, 0]))
+        assert (np.sign(bearing) == np.sign(pose[1])).all()  # on the side the target already is
+        assert (np.abs(bearing) >= 35.0 - 1e-9).all() and (np.abs(bearing) <= 45.0 + 1e-9).all()
+    capped = dataclasses.replace(edge, edge_max_yaw_rad=0.2)  # target dead ahead: the turn is the cap
+    offs = sample_offsets(np.random.default_rng(3), 8.0, capped, [15.0, 0.0, 0.0])
+    turned = offs[offs[:, 2] != sample_offsets(np.random.default_rng(3), 8.0, cfg)[:, 2]]
+    assert np.allclose(np.abs(turned[:, 2]), 0.2)
+
+
+def test_edge_views_need_the_pose_and_fit_the_view_count():
+    with pytest.raises(FieldError, match="pose"):
+        sample_offsets(np.random.default_rng(0), 8.0, AugmentConfig(edge_views=2))
+    with pytest.raises(FieldError) as err:
+        AugmentConfig(views_fast=10, views_slow=4, edge_views=4)  # 3 non-identity views when slow
+    assert err.value.field == "edge_views"
+
+
 # ---------------------------------------------------------------------- (e) errors
 @pytest.mark.parametrize("field, value", [
     ("views_fast", 0), ("views_slow", 2.5), ("lateral_step_m", -0.2), ("yaw_std_rad", float("nan")),
     ("longitudinal_std_m", float("inf")), ("lateral_layout", "sideways"), ("identity_last", 1),
+    ("edge_views", -1), ("edge_views", True), ("edge_bearing_deg", (50.0, 30.0)), ("edge_bearing_deg", 40.0),
+    ("edge_max_yaw_rad", 0.0),
 ])
 def test_augment_config_rejects_bad_values(field, value):
     with pytest.raises(FieldError) as err:
@@ -213,7 +245,7 @@ def test_augment_config_rejects_bad_values(field, value):
 
 
 @pytest.mark.parametrize("flag, value", [("--yaw-std", "-0.1"), ("--longitudinal-std", "nan"),
-                                         ("--lateral-step", "-1")])
+                                         ("--lateral-step", "-1"), ("--edge-views", "-2"), ("--edge-max-yaw", "0")])
 def test_augment_cli_names_the_bad_sampling_flag(tmp_path, capsys, flag, value):
     from cosim.cli import main
 

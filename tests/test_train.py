@@ -286,3 +286,49 @@ def test_balanced_training_is_deterministic_and_draws_another_order(data, tmp_pa
     assert load_checkpoint(tmp_path / "a" / "best.pt", "control").payload["train_config"]["balance_yaw"] is True
     with pytest.raises(FieldError, match="balance_yaw"):
         TrainConfig(balance_yaw="yes")
+
+
+def _constant_pose_cnn(yaw_standardised: float, yaw_std: float):
+    """A PoseCNN whose head always gives (0, 0, yaw_standardised), standardised with yaw std `yaw_std`."""
+    import torch
+
+    from cosim.learning.models import PoseCNN
+
+    model = PoseCNN(backbone="compact")
+    model.set_normalization([0.0, 0.0], [1.0, 1.0], [0.0, 0.0, 0.0], [1.0, 1.0, yaw_std])
+    with torch.no_grad():
+        last = model.head[-1]
+        last.weight.zero_()
+        last.bias.copy_(torch.tensor([0.0, 0.0, yaw_standardised]))
+    return model.eval()
+
+
+def test_wrapped_yaw_loss_sees_a_heading_across_pi_as_a_small_error():
+    import torch
+
+    std = 0.5
+    model = _constant_pose_cnn(3.1 / std, std)  # predicts yaw 3.1 rad
+    batch = {"image": torch.zeros(2, 128, 128, 3, dtype=torch.uint8), "speeds": torch.zeros(2, 2),
+             "pose": torch.tensor([[0.0, 0.0, -3.1], [0.0, 0.0, 3.0]])}
+    plain = T._Task("pose", TrainConfig()).residual(model, batch)
+    wrapped = T._Task("pose", TrainConfig(wrap_yaw=True)).residual(model, batch)
+    assert plain[:, 2].tolist() == pytest.approx([6.2 / std, 0.1 / std], abs=1e-5)
+    assert wrapped[:, 2].tolist() == pytest.approx([(6.2 - 2 * math.pi) / std, 0.1 / std], abs=1e-5)
+    assert torch.equal(plain[:, :2], wrapped[:, :2])
+    control = T._Task("control", TrainConfig(wrap_yaw=True))  # the MLP's outputs are no angles
+    assert control.wrap_yaw is False
+    with pytest.raises(FieldError, match="wrap_yaw"):
+        TrainConfig(wrap_yaw=1)
+
+
+def test_pose_cnn_reports_its_yaw_as_a_heading_in_minus_pi_to_pi():
+    import torch
+
+    image, speeds = torch.zeros(1, 128, 128, 3, dtype=torch.uint8), torch.zeros(1, 2)
+    for raw, expected in ((4.0, 4.0 - 2 * math.pi), (-3.5, -3.5 + 2 * math.pi), (2.5, 2.5)):
+        with torch.no_grad():
+            pose = _constant_pose_cnn(raw, 1.0)(image, speeds)
+        assert float(pose[0, 2]) == pytest.approx(expected, abs=1e-6)
+    with torch.no_grad():  # inside the range the yaw is the network's, bit for bit
+        model = _constant_pose_cnn(2.5, 1.0)
+        assert torch.equal(model(image, speeds)[:, 2], model.target_norm.inverse(model.forward_standardized(image, speeds))[:, 2])
