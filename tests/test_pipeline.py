@@ -90,3 +90,25 @@ def test_eval_augment_scores_warp_against_rerender(collected):
     assert (collected / "fig.png").stat().st_size > 10_000
     bad = cosim("eval-augment", "data", "--episode", "7", cwd=collected)
     assert bad.returncode == 2 and "--episode: 7 is not in [0, 2)" in bad.stderr
+
+
+def test_edge_views_through_the_cli_land_the_target_near_the_crop_edge(collected):
+    """Edge views on real collected frames: the label says where the target went, and its bearing is
+    on the crop's edge whenever the allowed turn can get it there."""
+    proc = cosim("augment", "data", "--out", "aug_edge", "--views-fast", "6", "--views-slow", "6",
+                 "--edge-views", "3", "--edge-bearing", "40", "45", "--edge-max-yaw", "1.5", "--no-progress",
+                 cwd=collected)
+    assert proc.returncode == 0, proc.stderr
+    from cosim.learning.dataset import load_arrays, read_manifest
+
+    assert read_manifest(collected / "aug_edge").extra["augment"]["edge_views"] == 3
+    a = load_arrays(collected / "aug_edge", ["pose", "identity", "frame"])
+    bearing = np.degrees(np.abs(np.arctan2(a["pose"][:, 1], a["pose"][:, 0])))
+    on_edge = (bearing >= 40 - 1e-3) & (bearing <= 45 + 1e-3)
+    assert on_edge.sum() == 3 * 30  # a 1.5 rad turn always reaches: 3 edge views of each of the 30 frames
+    assert not on_edge[a["identity"]].any()
+    proc = cosim("train", "pose", "--data", "aug_edge", "--out", "runs/pose_wrap", "--backbone", "compact",
+                 "--epochs", "2", "--batch-size", "16", "--wrap-yaw", "--no-progress", cwd=collected)
+    assert proc.returncode == 0, proc.stderr
+    metrics = json.loads((collected / "runs" / "pose_wrap" / "metrics.json").read_text())
+    assert metrics["train_config"]["wrap_yaw"] is True
