@@ -116,6 +116,8 @@ class AugmentConfig:
         if ev > room:
             raise FieldError("edge_views", f"must be <= {room} (the non-identity views of the smaller view count), "
                                            f"got {ev}")
+        if isinstance(self.edge_bearing_deg, list):  # from YAML or JSON
+            object.__setattr__(self, "edge_bearing_deg", tuple(self.edge_bearing_deg))
         eb = self.edge_bearing_deg
         if (not isinstance(eb, tuple) or len(eb) != 2
                 or not all(isinstance(b, (int, float)) and not isinstance(b, bool) and math.isfinite(b) for b in eb)
