@@ -135,9 +135,8 @@ class PoseCNN(nn.Module):
     def forward(self, image: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
         pose = self.target_norm.inverse(self.forward_standardized(image, speeds))
         yaw = pose[:, 2]
-        wrapped = torch.remainder(yaw + torch.pi, 2.0 * torch.pi) - torch.pi
         # a heading: reported in [-pi, pi) (a model trained with wrap_yaw may go beyond); untouched inside
-        return torch.cat([pose[:, :2], torch.where(yaw.abs() < torch.pi, yaw, wrapped)[:, None]], dim=1)
+        return torch.cat([pose[:, :2], torch.where(yaw.abs() < torch.pi, yaw, wrap_angle(yaw))[:, None]], dim=1)
 
 
 class ControlMLP(nn.Module):
@@ -174,6 +173,11 @@ class ControlMLP(nn.Module):
 
     def forward(self, pose: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
         return self.target_norm.inverse(self.forward_standardized(pose, speeds))
+
+
+def wrap_angle(angle: torch.Tensor) -> torch.Tensor:
+    """Angles in rad mapped into [-pi, pi)."""
+    return torch.remainder(angle + torch.pi, 2.0 * torch.pi) - torch.pi
 
 
 def build_model(config: dict) -> nn.Module:

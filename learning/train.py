@@ -323,12 +323,13 @@ class _Task:
         """Standardised prediction minus standardised target, the yaw's wrapped with `wrap_yaw`."""
         import torch
 
+        from .models import wrap_angle
+
         residual = model.forward_standardized(*self.inputs(batch)) - model.target_norm(batch[self.target_key])
         if not self.wrap_yaw:
             return residual
         std = model.target_norm.std[2]
-        yaw = torch.remainder(residual[:, 2] * std + math.pi, 2.0 * math.pi) - math.pi
-        return torch.cat([residual[:, :2], (yaw / std)[:, None]], dim=1)
+        return torch.cat([residual[:, :2], (wrap_angle(residual[:, 2] * std) / std)[:, None]], dim=1)
 
 
 def train(kind: str, data_dir, out_dir, config: TrainConfig = TrainConfig(), progress: bool = True) -> TrainResult:
