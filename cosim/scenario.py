@@ -128,6 +128,11 @@ class PolicyConfig:
     track_gate_m: float = 3.0
     track_reacquire_s: float = 0.5  # disagreement inside the field of view before the PoseCNN wins
     track_max_coast_s: float = 5.0  # prediction outside the field of view before the PoseCNN wins
+    # the prediction: "straight" (constant heading), "turning" (constant turn rate, the kept headings'
+    # rate over track_turn_window_s), "both" (a pose either explains is kept; learning/pose_track.py)
+    track_motion: Literal["straight", "turning", "both"] = "straight"
+    track_turn_window_s: float = 1.0
+    track_max_turn_deg: float = 90.0  # the turning prediction's turn since the last kept pose, at most
 
     def required_views(self) -> tuple[str, ...]:
         return ("policy",) if self.pose else ()
@@ -762,7 +767,8 @@ FIELD_RANGES: dict[str, dict[str, str]] = {
                       "lost_target_speed_mps": "[0, 50]", "max_lost_frames": "[1, 1000000]"},
     "OutputConfig": {"dataset_every_frames": "[1, 100000]"},
     "PolicyConfig": {"track_fov_deg": "(0, 180]", "track_gate_m": "(0, 100]", "track_reacquire_s": "[0, 60]",
-                     "track_max_coast_s": "(0, 600]"},
+                     "track_max_coast_s": "(0, 600]", "track_turn_window_s": "(0, 60]",
+                     "track_max_turn_deg": "(0, 360]"},
     "MPCConfig": {"trail_spacing_m": "(0, 10]", "trail_lateral_weight": "[0, 1000000]",
                   "relinearise_yaw_rad": "[0, 10]", "horizon_steps": "[1, 100]", "dt_s": "[0.01, 1]",
                   "safe_distance_gain_per_mps": "[0, 10]", "heading_blend": "[0, 10]",

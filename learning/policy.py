@@ -207,6 +207,8 @@ class PolicyController(_LearnedController):
         if tracked is not None:  # pose_* above is what the MLP was given
             self._info.update({"track_measured": float(tracked.measured), "track_coast_s": tracked.coast_s,
                                "track_bearing_deg": tracked.bearing_deg})
+            if self.track.motion != "straight":  # only with the turning prediction: older logs stay as they were
+                self._info["track_turn_rate_radps"] = tracked.turn_rate_radps
         return control
 
 

@@ -11,7 +11,14 @@ straight on and loses the target. `PoseTrack` keeps the PoseCNN's pose only wher
 - a PoseCNN pose is kept when the predicted target is inside the field of view and the pose lies
   within `gate_m` of the prediction; otherwise the prediction is given instead;
 - the track gives way to the PoseCNN after `reacquire_s` of disagreement inside the field of view
-  (the track was wrong), and after `max_coast_s` of coasting outside it (the prediction is stale).
+  (the track was wrong), and after `max_coast_s` of coasting outside it (the prediction is stale);
+- `motion` picks the prediction (results/policy_warp/turn_rule.txt). "straight": the target keeps
+  its heading (the default, shipped). "turning": it turns at a constant rate (CTRV, the standard
+  vehicle-tracking model), the least-squares slope of the kept headings (world frame) over the last
+  `turn_window_s`, by at most `max_turn_deg` since the last kept pose; a target that leaves the crop
+  in a U-turn is then predicted to go on turning, out of view, instead of straight on inside it.
+  "both": the two predictions side by side; a pose is kept when it lies within `gate_m` of either
+  one inside the view, the turning one is given, and the reacquire and coast rules judge by it.
 
 With every PoseCNN pose kept, the output is the PoseCNN's own pose: no smoothing and no lag.
 """
@@ -19,8 +26,11 @@ With every PoseCNN pose kept, the output is the PoseCNN's own pose: no smoothing
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 from typing import Optional
+
+import numpy as np
 
 from cosim.errors import FieldError
 
@@ -37,11 +47,16 @@ class TrackedPose:
     measured: bool  # the PoseCNN's pose; False: the track's prediction
     coast_s: float  # time since the last kept PoseCNN pose
     bearing_deg: float  # of the predicted target, before this step's pose was weighed (nan: no track yet)
+    turn_rate_radps: float = 0.0  # of the prediction (world frame, + left); 0 without turn_window_s
+
+
+MOTIONS = ("straight", "turning", "both")
 
 
 class PoseTrack:
     def __init__(self, fov_deg: float = 47.0, gate_m: float = 3.0, reacquire_s: float = 0.5,
-                 max_coast_s: float = 5.0):
+                 max_coast_s: float = 5.0, motion: str = "straight", turn_window_s: float = 1.0,
+                 max_turn_deg: float = 90.0):
         if not 0.0 < fov_deg <= 180.0:
             raise FieldError("track_fov_deg", f"must be in (0, 180], got {fov_deg}")
         if not gate_m > 0.0:
@@ -50,44 +65,100 @@ class PoseTrack:
             raise FieldError("track_reacquire_s", f"must be >= 0, got {reacquire_s}")
         if not max_coast_s > 0.0:
             raise FieldError("track_max_coast_s", f"must be > 0, got {max_coast_s}")
+        if motion not in MOTIONS:
+            raise FieldError("track_motion", f"must be one of {', '.join(MOTIONS)}, got {motion!r}")
+        if not turn_window_s > 0.0:
+            raise FieldError("track_turn_window_s", f"must be > 0, got {turn_window_s}")
+        if not 0.0 < max_turn_deg <= 360.0:
+            raise FieldError("track_max_turn_deg", f"must be in (0, 360], got {max_turn_deg}")
         self.fov_rad = math.radians(fov_deg)
         self.gate_m = float(gate_m)
         self.reacquire_s = float(reacquire_s)
         self.max_coast_s = float(max_coast_s)
+        self.motion = motion
+        self.turn_window_s = float(turn_window_s)
+        self.max_turn_rad = math.radians(max_turn_deg)
         self.reset()
 
     def reset(self) -> None:
-        self._world: Optional[tuple[float, float, float]] = None  # target x, y, yaw (world)
+        # the predictions in world coordinates (x, y, yaw): constant heading, and turning
+        self._straight: Optional[tuple[float, float, float]] = None
+        self._turning: Optional[tuple[float, float, float]] = None
         self._time_s: Optional[float] = None
         self._coast_s = 0.0
         self._disagree_s = 0.0
+        self._headings: deque[tuple[float, float]] = deque()  # (time_s, world yaw) of the kept poses
+        self._rate = 0.0  # rad/s of the turning prediction
+        self._turned = 0.0  # rad it has turned since the last kept pose
 
     def update(self, time_s: float, ego_x: float, ego_y: float, ego_yaw: float,
                measured: tuple[float, float, float], v_ref: float) -> TrackedPose:
         """The pose to use at `time_s`, given the PoseCNN's ego-frame pose and the target's speed."""
         mx, my, myaw = (float(v) for v in measured)
-        if self._world is None or self._time_s is None or time_s < self._time_s:  # start, or a new episode
+        if self._straight is None or self._time_s is None or time_s < self._time_s:  # start, or a new episode
+            self._headings.clear()
             return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, float("nan"))
         dt = time_s - self._time_s
-        x, y, yaw = self._world
         step = max(float(v_ref), 0.0) * dt
-        px, py = x + step * math.cos(yaw), y + step * math.sin(yaw)
-        ex, ey, eyaw = target_pose_in_ego(ego_x, ego_y, ego_yaw, px, py, yaw)
-        bearing = math.atan2(ey, ex)
+        self._straight = _advance(self._straight, step, 0.0)
+        if self.motion != "straight":
+            self._turning = _advance(self._turning, step, self._turn(dt))
+        candidates = {"straight": (self._straight,), "turning": (self._turning,),
+                      "both": (self._straight, self._turning)}[self.motion]
+        poses = [target_pose_in_ego(ego_x, ego_y, ego_yaw, *w) for w in candidates]
+        in_view = [abs(math.atan2(p[1], p[0])) <= self.fov_rad for p in poses]
+        ex, ey, eyaw = poses[-1]  # the prediction given: the turning one where there is one
+        bearing = math.degrees(math.atan2(ey, ex))
         if all(math.isfinite(v) for v in (mx, my, myaw)):
-            if abs(bearing) <= self.fov_rad:
-                if math.hypot(mx - ex, my - ey) <= self.gate_m or self._disagree_s + dt >= self.reacquire_s:
-                    return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, math.degrees(bearing))
+            if any(v and math.hypot(mx - p[0], my - p[1]) <= self.gate_m for p, v in zip(poses, in_view)):
+                return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, bearing)
+            if in_view[-1]:
+                if self._disagree_s + dt >= self.reacquire_s:
+                    return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, bearing)
                 self._disagree_s += dt
             elif self._coast_s + dt > self.max_coast_s:
-                return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, math.degrees(bearing))
-        self._world, self._time_s = (px, py, yaw), time_s
+                return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, bearing)
+        self._time_s = time_s
         self._coast_s += dt
-        return TrackedPose(ex, ey, eyaw, False, self._coast_s, math.degrees(bearing))
+        return TrackedPose(ex, ey, eyaw, False, self._coast_s, bearing, self._rate)
+
+    def _turn(self, dt: float) -> float:
+        """This step's turn of the turning prediction, within max_turn_rad of the last kept heading."""
+        if self._rate == 0.0:
+            return 0.0
+        left = max(self.max_turn_rad - abs(self._turned), 0.0)
+        turn = min(max(self._rate * dt, -left), left)
+        self._turned += turn
+        return turn
 
     def _keep(self, time_s, ego_x, ego_y, ego_yaw, x, y, yaw, bearing_deg) -> TrackedPose:
-        finite = all(math.isfinite(v) for v in (x, y, yaw))
-        self._world = pose_in_world(ego_x, ego_y, ego_yaw, x, y, yaw) if finite else self._world
-        self._time_s = time_s if self._world is not None else None
+        if all(math.isfinite(v) for v in (x, y, yaw)):
+            self._straight = self._turning = pose_in_world(ego_x, ego_y, ego_yaw, x, y, yaw)
+            if self.motion != "straight":
+                self._rate = self._turn_rate(time_s, self._straight[2])
+        self._time_s = time_s if self._straight is not None else None
         self._coast_s = self._disagree_s = 0.0
-        return TrackedPose(x, y, yaw, True, 0.0, bearing_deg)
+        self._turned = 0.0
+        return TrackedPose(x, y, yaw, True, 0.0, bearing_deg, self._rate)
+
+    def _turn_rate(self, time_s: float, world_yaw: float) -> float:
+        """Least-squares slope of the kept headings over the last turn_window_s (0 with under 3 poses
+        or under half a window of them)."""
+        h = self._headings
+        h.append((time_s, world_yaw))
+        while h and h[0][0] < time_s - self.turn_window_s - 1e-9:
+            h.popleft()
+        if len(h) < 3 or h[-1][0] - h[0][0] < 0.5 * self.turn_window_s - 1e-9:
+            return 0.0
+        t = np.array([p[0] for p in h])
+        yaw = np.unwrap(np.array([p[1] for p in h]))
+        t -= t.mean()
+        return float(np.dot(t, yaw - yaw.mean()) / np.dot(t, t))
+
+
+def _advance(world: tuple[float, float, float], step: float, turn: float) -> tuple[float, float, float]:
+    """A world pose moved `step` metres along its heading while that turns by `turn` (along the chord of
+    the arc, exact for turn 0)."""
+    x, y, yaw = world
+    heading = yaw + 0.5 * turn
+    return x + step * math.cos(heading), y + step * math.sin(heading), yaw + turn

@@ -14,6 +14,7 @@ controller:
     # not in the paper: hold the pose by prediction where the camera cannot see the target (U-turns,
     # sharp turns); chosen on validation seeds, results/policy_warp/README.md
     track: true
+    track_motion: both   # constant-heading and turning predictions (results/policy_warp/turn_rule.txt)
 sensors:
   camera:
     enabled: true

@@ -101,3 +101,103 @@ def test_scenario_fields_are_checked():
         scenario_from_dict({**base, "controller": {**policy, "policy": {**policy["policy"], "track_gate_m": 0}}})
     with pytest.raises(ScenarioError, match=r"controller\.policy\.track: needs policy\.pose"):
         scenario_from_dict({**base, "controller": {**policy, "policy": {"control": "c.pt", "track": True}}})
+
+
+def test_a_turning_target_is_predicted_on_its_arc_out_of_view():
+    """The target drives a circle of radius 10 m at 5 m/s (0.5 rad/s, left) round (0, 10) from the origin,
+    seen by a still ego at (-4, 0) facing +x. The PoseCNN's poses are exact while the target is within
+    47°, then nonsense. With the turning prediction the held pose follows the circle (to the 90° cap);
+    with a constant heading it runs off along the tangent."""
+    ego = (-4.0, 0.0, 0.0)
+    rate = 0.5
+
+    def truth(t):
+        a = rate * t
+        return _in_ego(ego, (10.0 * math.sin(a), 10.0 - 10.0 * math.cos(a), a))
+
+    turning, straight = PoseTrack(motion="turning", turn_window_s=1.0, max_turn_deg=90.0), PoseTrack()
+    last_seen, errs_turn, errs_straight = None, [], []
+    for k in range(80):
+        t = k * DT
+        x, y, yaw = truth(t)
+        visible = abs(math.atan2(y, x)) <= math.radians(47.0)
+        measured = (x, y, yaw) if visible else (15.0, -3.0, 0.0)
+        a, b = turning.update(t, *ego, measured, v_ref=5.0), straight.update(t, *ego, measured, v_ref=5.0)
+        if visible:
+            assert a.measured and (a.x, a.y, a.yaw) == (x, y, yaw)
+            if k >= 10:  # a full window of headings
+                assert a.turn_rate_radps == pytest.approx(rate, abs=1e-9)
+            last_seen = t
+        elif rate * (t - last_seen) <= math.pi / 2:  # within the cap
+            assert not a.measured
+            errs_turn.append(math.hypot(a.x - x, a.y - y))
+            errs_straight.append(math.hypot(b.x - x, b.y - y))
+    assert last_seen is not None and len(errs_turn) >= 10
+    assert max(errs_turn) < 0.05  # the chord rule: O(step^2) per step
+    assert max(errs_straight) > 3.0 and straight.update(4.0, *ego, (0.0, 0.0, 0.0), 5.0).turn_rate_radps == 0.0
+
+
+def test_the_turn_of_the_prediction_is_capped():
+    track = PoseTrack(motion="turning", turn_window_s=1.0, max_turn_deg=30.0, reacquire_s=60.0)
+    for k in range(11):  # a target straight ahead turning left at 1 rad/s, seen exactly
+        t = k * DT
+        track.update(t, 0.0, 0.0, 0.0, (20.0, 0.0, 1.0 * t), v_ref=0.0)
+    yaw0 = 1.0
+    outs = [track.update(1.0 + k * DT, 0.0, 0.0, 0.0, (0.0, 20.0, 0.0), v_ref=0.0) for k in range(1, 15)]
+    # the target stands at (20, 0) (v_ref 0), so a pose at (0, 20) is off the gate and never kept
+    yaws = [o.yaw for o in outs if not o.measured]
+    assert yaws and max(yaws) == pytest.approx(yaw0 + math.radians(30.0), abs=1e-9)
+    assert yaws[0] == pytest.approx(yaw0 + 0.1, abs=1e-9)
+
+
+def test_turn_parameters_are_checked():
+    with pytest.raises(FieldError, match="track_turn_window_s"):
+        PoseTrack(motion="turning", turn_window_s=0.0)
+    with pytest.raises(FieldError, match="track_motion: must be one of straight, turning, both"):
+        PoseTrack(motion="ctrv")
+    with pytest.raises(FieldError, match="track_max_turn_deg"):
+        PoseTrack(max_turn_deg=0.0)
+    base = {"name": "x", "network": "roundabout", "sensors": {"camera": {"enabled": True, "views": ["policy"]}},
+            "controller": {"type": "policy", "policy": {"pose": "p.pt", "control": "c.pt", "track": True,
+                                                        "track_turn_window_s": -0.5}}}
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.track_turn_window_s: must be in \(0, 60\]"):
+        scenario_from_dict(base)
+    base["controller"]["policy"] = {"pose": "p.pt", "control": "c.pt", "track": True, "track_motion": "turnin"}
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.track_motion"):
+        scenario_from_dict(base)
+
+
+def test_both_models_keep_a_pose_either_explains_and_reject_a_phantom():
+    """A target straight ahead turning left at 1 rad/s (seen exactly for 1 s), then: (a) a pose on the
+    constant-heading line is kept by "both" but not by "turning" (its prediction has left that line);
+    (b) a phantom far from both predictions is kept by neither, and "both" gives the turning pose."""
+    def run(motion, late):
+        track = PoseTrack(motion=motion, gate_m=3.0, reacquire_s=60.0)
+        for k in range(11):
+            t = k * DT
+            track.update(t, 0.0, 0.0, 0.0, (20.0 + 5.0 * t, 0.0, 0.0), v_ref=5.0)  # world yaw 0: not turning
+        return track, [track.update(1.0 + k * DT, 0.0, 0.0, 0.0, late(k), v_ref=5.0) for k in range(1, 6)]
+
+    straight_line = lambda k: (25.0 + 5.0 * k * DT, 0.0, 0.0)
+    _, outs = run("both", straight_line)
+    assert all(o.measured for o in outs)
+    # now the target turns (on the spot, 1 rad/s) and then drives off at 10 m/s: the turning prediction
+    # curves on to the left of the constant-heading one
+    def run_turn(motion, late):
+        track = PoseTrack(motion=motion, gate_m=1.0, reacquire_s=60.0)
+        for k in range(11):
+            t = k * DT
+            track.update(t, 0.0, 0.0, 0.0, (20.0, 0.0, 1.0 * t), v_ref=0.0)  # turning on the spot
+        return [track.update(1.0 + k * DT, 0.0, 0.0, 0.0, late(k), v_ref=10.0) for k in range(1, 6)]
+
+    nan = float("nan")
+    # no pose for 0.4 s (the predictions drift apart by ~1.2 m), then one on the constant-heading line
+    straight_on = lambda k: ((20.0 + 10.0 * k * DT * math.cos(1.0), 10.0 * k * DT * math.sin(1.0), 1.0)
+                             if k == 5 else (nan, nan, nan))
+    assert [o.measured for o in run_turn("both", straight_on)] == [False] * 4 + [True]
+    assert [o.measured for o in run_turn("turning", straight_on)] == [False] * 5
+    phantom = lambda k: (8.0, -6.0, 0.0)
+    outs_both, outs_turn = run_turn("both", phantom), run_turn("turning", phantom)
+    assert not any(o.measured for o in outs_both)
+    assert [(o.x, o.y, o.yaw) for o in outs_both] == [(o.x, o.y, o.yaw) for o in outs_turn]
+    assert outs_both[-1].yaw > 1.0 + 0.4  # the turning prediction, not the straight one

@@ -20,7 +20,8 @@ def make_policy(config, context):
             from cosim.learning.pose_track import PoseTrack
 
             track = PoseTrack(config.track_fov_deg, config.track_gate_m, config.track_reacquire_s,
-                              config.track_max_coast_s)
+                              config.track_max_coast_s, config.track_motion, config.track_turn_window_s,
+                              config.track_max_turn_deg)
         return LearnedController(PolicyController(config.pose, config.control, track=track, **bounds))
     return LearnedController(ControlOnlyController(config.control, **bounds))
 
