@@ -139,6 +139,23 @@ def _parser() -> argparse.ArgumentParser:
                         "or ground truth (kept beside SGBM when collected with --depth-source sgbm)")
     a.add_argument("--no-progress", action="store_true", help="no progress lines on stderr")
 
+    v = sub.add_parser("visibility", help="a head that says whether the target is in the policy image (not in the paper)")
+    vs = v.add_subparsers(dest="visibility_command", metavar="ACTION")
+    vd = vs.add_parser("data", help="frames as collected (visible) and re-rendered without the target (not visible)")
+    vd.add_argument("data", type=Path, help="dataset folder written by cosim collect")
+    vd.add_argument("--out", type=Path, required=True, help="visibility dataset folder (resumable)")
+    vd.add_argument("--every", type=int, default=2, help="use every N-th collected frame (default 2)")
+    vd.add_argument("--workers", type=int, default=1, help="parallel episodes (default 1)")
+    vd.add_argument("--no-progress", action="store_true", help="no progress lines on stderr")
+    vt = vs.add_parser("train", help="fit the head on a frozen PoseCNN's features")
+    vt.add_argument("data", type=Path, nargs="+", help="visibility dataset folder(s) (cosim visibility data)")
+    vt.add_argument("--pose", type=Path, required=True, help="the PoseCNN checkpoint (file or training folder)")
+    vt.add_argument("--out", type=Path, required=True, help="folder for best.pt and metrics.json")
+    vt.add_argument("--steps", type=int, default=300, help="full-batch Adam steps (default 300)")
+    vt.add_argument("--lr", type=float, default=1e-2, help="Adam learning rate (default 1e-2)")
+    vt.add_argument("--seed", type=int, default=0, help="seed of the initialisation and the episode split (default 0)")
+    vt.add_argument("--no-progress", action="store_true", help="no progress lines on stderr")
+
     ed = sub.add_parser("eval-detector", help="Table III: detector error on LiDAR / SGBM / GT-depth point clouds")
     ed.add_argument("suite", type=Path, help="suite YAML file: the episodes to evaluate on")
     ed.add_argument("--out", type=Path, required=True, help="folder for table3.md, table3.json, samples.csv")
@@ -243,7 +260,8 @@ def main(argv=None) -> int:
 
 
 # What Ctrl-C says: resumable commands continue where they stopped when run again.
-_RESUME = {name: "to resume, run the same command" for name in ("batch", "collect", "augment", "train", "reproduce")}
+_RESUME = {name: "to resume, run the same command" for name in ("batch", "collect", "augment", "train", "reproduce",
+                                                                      "visibility")}
 _RESUME["run"] = "nothing was written; to run it, use the same command"
 
 
@@ -276,7 +294,7 @@ def _dispatch(args) -> int:
         print(json.dumps(reproduce(args.preset, args.out, progress=not args.no_progress, methods=args.methods,
                                    workers=args.workers, backend=args.backend, ray_address=args.ray_address)))
         return 0
-    if args.command in ("collect", "data", "augment", "eval-augment", "train"):
+    if args.command in ("collect", "data", "augment", "eval-augment", "train", "visibility"):
         return _cmd_learning(args)
     if args.command == "eval-detector":
         from .eval_detector import EvalConfig, evaluate_suite
@@ -376,6 +394,18 @@ def _cmd_learning(args) -> int:
                                           workers=args.workers, depth_source=args.depth_source,
                                           progress=not args.no_progress)))
         return 0
+    if args.command == "visibility":
+        from .learning.visibility import make_visibility_data, train_visibility
+
+        if args.visibility_command == "data":
+            print(json.dumps(make_visibility_data(args.data, args.out, every=args.every, workers=args.workers,
+                                                  progress=not args.no_progress)))
+            return 0
+        if args.visibility_command == "train":
+            print(json.dumps(train_visibility(args.data, args.pose, args.out, steps=args.steps, lr=args.lr,
+                                              seed=args.seed, progress=not args.no_progress)))
+            return 0
+        raise UserError("cosim visibility: give an action, data or train (cosim visibility --help)")
     if args.command == "eval-augment":
         from .learning.pipeline import eval_augment
 

@@ -27,7 +27,8 @@ from typing import Iterable, Iterator, Optional
 from .errors import OutputError
 
 MARKER = "cosim-output.json"
-KINDS = ("run", "render", "batch", "collect", "augment", "train", "reproduce", "eval", "merge")
+KINDS = ("run", "render", "batch", "collect", "augment", "train", "reproduce", "eval", "merge", "visibility",
+         "visibility-train")
 # What `cosim run` wrote before folders were marked; recognised only inside a marked batch folder's
 # episodes/ (committed results), never elsewhere: a user's own summary.json proves nothing.
 _LEGACY_RUN_FILES = frozenset({"summary.json", "timings.json", "events.json", "log.npz", "frames.npz",

@@ -133,6 +133,10 @@ class PolicyConfig:
     track_motion: Literal["straight", "turning", "both"] = "straight"
     track_turn_window_s: float = 1.0
     track_max_turn_deg: float = 90.0  # the turning prediction's turn since the last kept pose, at most
+    # a VisibilityHead on the PoseCNN's features (learning/visibility.py): a pose it rates below
+    # track_min_visibility is no measurement, and the track coasts; empty: every pose is one
+    visibility: str = ""
+    track_min_visibility: float = 0.5
 
     def required_views(self) -> tuple[str, ...]:
         return ("policy",) if self.pose else ()
@@ -142,6 +146,8 @@ class PolicyConfig:
             raise FieldError("control", "controller.type 'policy' needs a ControlMLP checkpoint (policy.control)")
         if self.track and not self.pose:
             raise FieldError("track", "needs policy.pose (the PoseCNN): with a perceived pose there is nothing to hold")
+        if self.visibility and not self.track:
+            raise FieldError("visibility", "needs policy.track: true (a pose it rejects is held by the track)")
 
 
 @dataclass(frozen=True)
@@ -611,7 +617,8 @@ def apply_overrides(data: dict, overrides) -> dict:
 
 # Keys whose values are paths: relative to the YAML file that wrote them (to the current folder for
 # --set). "*" matches one component name (controller, expert, perception).
-PATH_KEYS = ("network", "output.dir", "*.policy.pose", "*.policy.control", "*.pose_cnn.checkpoint")
+PATH_KEYS = ("network", "output.dir", "*.policy.pose", "*.policy.control", "*.policy.visibility",
+             "*.pose_cnn.checkpoint")
 
 
 def is_path_key(dotted: str) -> bool:
@@ -768,7 +775,7 @@ FIELD_RANGES: dict[str, dict[str, str]] = {
     "OutputConfig": {"dataset_every_frames": "[1, 100000]"},
     "PolicyConfig": {"track_fov_deg": "(0, 180]", "track_gate_m": "(0, 100]", "track_reacquire_s": "[0, 60]",
                      "track_max_coast_s": "(0, 600]", "track_turn_window_s": "(0, 60]",
-                     "track_max_turn_deg": "(0, 360]"},
+                     "track_max_turn_deg": "(0, 360]", "track_min_visibility": "[0, 1]"},
     "MPCConfig": {"trail_spacing_m": "(0, 10]", "trail_lateral_weight": "[0, 1000000]",
                   "relinearise_yaw_rad": "[0, 10]", "horizon_steps": "[1, 100]", "dt_s": "[0.01, 1]",
                   "safe_distance_gain_per_mps": "[0, 10]", "heading_blend": "[0, 10]",

@@ -40,7 +40,7 @@ from cosim.record import json_default
 from cosim.errors import UserError
 
 FORMAT_VERSION = 1
-KINDS = ("cosim-augmented", "cosim-collected")
+KINDS = ("cosim-augmented", "cosim-collected", "cosim-visibility")  # the last: learning/visibility.py
 MANIFEST_NAME = "manifest.json"
 SHARDS_DIR = "shards"
 IMAGE_SHAPE = (128, 128, 3)

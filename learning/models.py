@@ -128,15 +128,47 @@ class PoseCNN(nn.Module):
         x = image.permute(0, 3, 1, 2).float().div_(255.0)
         return ((x - self.image_mean) / self.image_std).contiguous(memory_format=torch.channels_last)
 
+    def pooled_features(self, image: torch.Tensor) -> torch.Tensor:
+        """(N,H,W,3) uint8 -> (N,256): what the head sees of the image (also the VisibilityHead's input)."""
+        return self.pool(self.features(self.preprocess(image))).flatten(1)
+
     def forward_standardized(self, image: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
-        f = self.pool(self.features(self.preprocess(image))).flatten(1)
-        return self.head(torch.cat([f, self.speed_norm(speeds)], dim=1))
+        return self.head_standardized(self.pooled_features(image), speeds)
+
+    def head_standardized(self, features: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
+        return self.head(torch.cat([features, self.speed_norm(speeds)], dim=1))
 
     def forward(self, image: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
-        pose = self.target_norm.inverse(self.forward_standardized(image, speeds))
+        return self.pose_from_features(self.pooled_features(image), speeds)
+
+    def pose_from_features(self, features: torch.Tensor, speeds: torch.Tensor) -> torch.Tensor:
+        pose = self.target_norm.inverse(self.head_standardized(features, speeds))
         yaw = pose[:, 2]
         # a heading: reported in [-pi, pi) (a model trained with wrap_yaw may go beyond); untouched inside
         return torch.cat([pose[:, :2], torch.where(yaw.abs() < torch.pi, yaw, wrap_angle(yaw))[:, None]], dim=1)
+
+
+class VisibilityHead(nn.Module):
+    """A PoseCNN's pooled features (256) -> logit of "the target is in the image" (not in the paper).
+
+    Standardised features -> Linear(1), trained on a frozen PoseCNN (learning/visibility.py); it is
+    tied to that PoseCNN by the sha256 of its checkpoint file (`pose_sha256`)."""
+
+    kind = "visibility"
+
+    def __init__(self, pose_sha256: str = "", n_features: int = 256):
+        super().__init__()
+        self.pose_sha256 = str(pose_sha256)
+        self.n_features = int(n_features)
+        self.feature_norm = _Standardizer(self.n_features)
+        self.linear = nn.Linear(self.n_features, 1)
+
+    def config(self) -> dict:
+        return {"class": "VisibilityHead", "pose_sha256": self.pose_sha256, "n_features": self.n_features}
+
+    def forward(self, features: torch.Tensor) -> torch.Tensor:
+        """(N,256) -> (N,) logits; sigmoid gives p(visible)."""
+        return self.linear(self.feature_norm(features))[:, 0]
 
 
 class ControlMLP(nn.Module):
@@ -187,6 +219,8 @@ def build_model(config: dict) -> nn.Module:
         return PoseCNN(backbone=config.get("backbone", "alexnet"), image_size=int(config.get("image_size", IMAGE_SIZE)))
     if cls == "ControlMLP":
         return ControlMLP(hidden=tuple(config.get("hidden", (256, 1024, 256))))
+    if cls == "VisibilityHead":
+        return VisibilityHead(pose_sha256=config.get("pose_sha256", ""), n_features=int(config.get("n_features", 256)))
     raise ValueError(f"unknown model class {cls!r}")
 
 

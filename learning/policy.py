@@ -88,6 +88,17 @@ class _PoseRunner:
         with torch.inference_mode():
             return self.model(self._image, self._speeds)
 
+    def with_visibility(self, image: np.ndarray, v_ref: float, v_ego: float, head):
+        """(pose, p(visible)): the PoseCNN and a VisibilityHead on one pass of its features."""
+        import torch
+
+        np.copyto(self._image_np[0], image)
+        self._speeds_np[0, 0] = v_ref
+        self._speeds_np[0, 1] = v_ego
+        with torch.inference_mode():
+            features = self.model.pooled_features(self._image)
+            return self.model.pose_from_features(features, self._speeds), float(torch.sigmoid(head(features))[0])
+
 
 class _ControlRunner:
     def __init__(self, model):
@@ -164,12 +175,24 @@ class PolicyController(_LearnedController):
 
     def __init__(self, pose_checkpoint, control_checkpoint, *, throttle_bounds: Sequence[float] = (0.0, 1.0),
                  steer_bounds: Sequence[float] = (-1.0, 1.0), image_key: str = POLICY_IMAGE_KEY,
-                 num_threads: Optional[int] = DEFAULT_NUM_THREADS, track: Optional[PoseTrack] = None):
+                 num_threads: Optional[int] = DEFAULT_NUM_THREADS, track: Optional[PoseTrack] = None,
+                 visibility=None, min_visibility: float = 0.5):
         super().__init__(throttle_bounds, steer_bounds)
         _set_threads(num_threads)
         self.pose = _PoseRunner(_load(pose_checkpoint, "pose"), image_key)
         self.control = _ControlRunner(_load(control_checkpoint, "control"))
         self.track = track  # None: the PoseCNN's pose every step, as in the paper
+        self.visibility = None  # a VisibilityHead: poses it rates below min_visibility are not measurements
+        if visibility is not None:
+            if track is None:
+                raise ScenarioError("controller.policy.visibility needs controller.policy.track: true")
+            if getattr(visibility, "kind", None) == "visibility":
+                self.visibility = visibility.eval()
+            else:
+                from .visibility import load_visibility
+
+                self.visibility = load_visibility(visibility, pose_checkpoint)
+        self.min_visibility = float(min_visibility)
 
     def reset(self) -> None:
         super().reset()
@@ -189,12 +212,17 @@ class PolicyController(_LearnedController):
         image = self.pose.image_from(obs.images)
         v_ref, known = self._v_ref(obs)
         v_ego = float(obs.ego.v)
-        pose_t = self.pose(image, v_ref, v_ego)
+        visible = None
+        if self.visibility is not None:
+            pose_t, visible = self.pose.with_visibility(image, v_ref, v_ego, self.visibility)
+        else:
+            pose_t = self.pose(image, v_ref, v_ego)
         t1 = time.perf_counter()
         pose, mlp_input, tracked = pose_t[0].numpy(), pose_t, None
         if self.track is not None:
             ego = obs.ego
-            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, pose.tolist(), v_ref)
+            measured = pose.tolist() if visible is None or visible >= self.min_visibility else [math.nan] * 3
+            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, measured, v_ref)
             if not tracked.measured:
                 pose = mlp_input = np.array([tracked.x, tracked.y, tracked.yaw], dtype=np.float32)
         raw = self.control(mlp_input, v_ref, v_ego)
@@ -209,6 +237,8 @@ class PolicyController(_LearnedController):
                                "track_bearing_deg": tracked.bearing_deg})
             if self.track.motion != "straight":  # only with the turning prediction: older logs stay as they were
                 self._info["track_turn_rate_radps"] = tracked.turn_rate_radps
+            if visible is not None:
+                self._info["visibility_p"] = visible
         return control
 
 

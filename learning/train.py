@@ -29,7 +29,8 @@ from .dataset import (DatasetError, atomic_write_bytes, load_arrays, manifest_sh
                       split_by_episode, write_json_atomic)
 from .models import BACKBONES, CONTROL_NAMES, POSE_NAMES
 
-KINDS = ("pose", "control")
+KINDS = ("pose", "control")  # what `cosim train` trains
+LOADABLE_KINDS = KINDS + ("visibility",)  # learning/visibility.py writes the third
 CHECKPOINT_FORMAT = "cosim-checkpoint"
 CHECKPOINT_VERSION = 1
 CHECKPOINT_NAME = "checkpoint.pt"
@@ -250,7 +251,7 @@ def load_checkpoint(path, expected_kind: Optional[str] = None) -> Checkpoint:
     path = resolve_checkpoint_path(path)
     payload = _read_payload(path)
     kind = payload.get("kind")
-    if kind not in KINDS:
+    if kind not in LOADABLE_KINDS:
         raise CheckpointError(f"{path}: unknown checkpoint kind {kind!r}")
     if expected_kind is not None and kind != expected_kind:
         raise CheckpointError(f"{path}: is a {kind} checkpoint, expected a {expected_kind} checkpoint")

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from cosim.ego import Control, EgoState
-from cosim.errors import UserError
+from cosim.errors import ScenarioError, UserError
 from cosim.learning import dataset as D
 from cosim.world import Observation, VehicleState, WorldSnapshot
 
@@ -378,3 +378,54 @@ def test_bench_policy_inference_reports_both_backbones():
     for bb in ("compact", "alexnet"):
         assert out[bb]["act_ms_median"] > 0 and out[bb]["fps"] > 0
         assert out[bb]["cnn_ms_median"] <= out[bb]["act_ms_median"] + 1e-6
+
+
+class _FeaturePose(_StubPose):
+    """A stub PoseCNN with the feature split the visibility head uses."""
+
+    def pooled_features(self, image):
+        return torch.zeros((image.shape[0], 4))
+
+    def pose_from_features(self, features, speeds):
+        self.calls.append(speeds.clone())
+        return self.pose.clone()
+
+
+class _ConstVisibility(torch.nn.Module):
+    """Gives the logits in turn (the last one from then on)."""
+
+    kind = "visibility"
+
+    def __init__(self, *logits):
+        super().__init__()
+        self.logits = [float(v) for v in logits]
+
+    def forward(self, features):
+        logit = self.logits.pop(0) if len(self.logits) > 1 else self.logits[0]
+        return torch.full((features.shape[0],), logit)
+
+
+def test_a_pose_the_visibility_head_rejects_is_held_by_the_track():
+    from cosim.learning.pose_track import PoseTrack
+
+    still = EgoState(x=0.0, y=0.0, yaw=0.0, v=0.0)
+    base = _obs()
+
+    def at(t):
+        return Observation(frame=int(round(t * 10)), time_s=t, ego=still, target_estimate=None, images=base.images)
+
+    outs = {}
+    for name, later in (("sure", 5.0), ("never", -5.0)):  # the first pose is seen either way
+        pose, control = _FeaturePose([12.0, 0.0, 0.0]), _RecordingControl([0.3, 0.0])
+        ctrl = PolicyController(pose, control, num_threads=None, track=PoseTrack(),
+                                visibility=_ConstVisibility(5.0, later))
+        ctrl.act(at(0.0))
+        pose.pose = torch.tensor([[12.0, 1.0, 0.0]])  # within the gate: kept when it counts as seen
+        ctrl.act(at(0.1))
+        outs[name] = (control.poses[-1].flatten().tolist(), ctrl.info())
+    assert outs["sure"][0] == pytest.approx([12.0, 1.0, 0.0]) and outs["sure"][1]["track_measured"] == 1.0
+    assert outs["never"][0] == pytest.approx([12.0, 0.0, 0.0]) and outs["never"][1]["track_measured"] == 0.0
+    assert outs["sure"][1]["visibility_p"] == pytest.approx(1 / (1 + math.exp(-5.0)))
+    with pytest.raises(ScenarioError, match="needs controller.policy.track"):
+        PolicyController(_FeaturePose([1.0, 0.0, 0.0]), _RecordingControl([0.0, 0.0]), num_threads=None,
+                         visibility=_ConstVisibility(0.0))

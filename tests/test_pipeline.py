@@ -112,3 +112,61 @@ def test_edge_views_through_the_cli_land_the_target_near_the_crop_edge(collected
     assert proc.returncode == 0, proc.stderr
     metrics = json.loads((collected / "runs" / "pose_wrap" / "metrics.json").read_text())
     assert metrics["train_config"]["wrap_yaw"] is True
+
+
+def _red(images):
+    """Pixels of the target's red body (render/vehicles.py TARGET_COLOR, shaded): per image."""
+    im = images.astype(int)
+    return ((im[..., 0] > 120) & (im[..., 1] < 70) & (im[..., 2] < 70)).sum(axis=(1, 2))
+
+
+def test_visibility_data_train_and_checks(collected):
+    """`cosim visibility data`: each sampled frame as collected (visible) and without the target (not
+    visible), checked against the target's red pixels; `train` on a frozen PoseCNN is deterministic and
+    the head is tied to that PoseCNN."""
+    from cosim.learning.dataset import read_manifest, read_shard
+    from cosim.learning.models import PoseCNN
+    from cosim.learning.train import CHECKPOINT_FORMAT, CHECKPOINT_VERSION, CheckpointError, _save
+    from cosim.learning.visibility import load_visibility
+
+    proc = cosim("visibility", "data", "data", "--out", "vis", "--every", "3", "--no-progress", cwd=collected)
+    assert proc.returncode == 0, proc.stderr
+    m = read_manifest(collected / "vis")
+    assert m.kind == "cosim-visibility" and len(m.shards) == 2
+    shard = read_shard(collected / "vis" / m.shards[0]["path"])
+    vis = shard["visible"].astype(bool)
+    assert (~vis).sum() == 5 and vis.sum() == 5  # 15 frames, every 3rd; the target ahead in all
+    assert (_red(shard["image"][vis]) > 20).all() and (_red(shard["image"][~vis]) == 0).all()
+    assert np.array_equal(shard["frame"][vis], shard["frame"][~vis])  # the same moments, twice
+    again = cosim("visibility", "data", "data", "--out", "vis", "--every", "3", "--no-progress", cwd=collected)
+    assert again.returncode == 0 and json.loads(again.stdout)["images"] == m.n  # resumed: kept as it was
+
+    import torch
+
+    torch.manual_seed(0)
+    pose = PoseCNN(backbone="compact")
+    _save(collected / "pose.pt", {"format": CHECKPOINT_FORMAT, "format_version": CHECKPOINT_VERSION, "kind": "pose",
+                                   "model": pose.config(), "model_state": pose.state_dict()})
+    runs = []
+    for out in ("head_a", "head_b"):
+        proc = cosim("visibility", "train", "vis", "--pose", "pose.pt", "--out", out, "--steps", "150",
+                     "--no-progress", cwd=collected)
+        assert proc.returncode == 0, proc.stderr
+        runs.append(load_visibility(collected / out / "best.pt", collected / "pose.pt"))
+    a, b = (r.state_dict() for r in runs)
+    assert all(torch.equal(a[k], b[k]) for k in a)  # same seed, same head
+    metrics = json.loads((collected / "head_a" / "metrics.json").read_text())
+    assert metrics["images"] == m.n and metrics["train_accuracy"] >= 0.9  # even random features separate 10 + 10
+    torch.manual_seed(1)
+    other = PoseCNN(backbone="compact")
+    _save(collected / "other.pt", {"format": CHECKPOINT_FORMAT, "format_version": CHECKPOINT_VERSION, "kind": "pose",
+                                    "model": other.config(), "model_state": other.state_dict()})
+    with pytest.raises(CheckpointError, match="another PoseCNN"):
+        load_visibility(collected / "head_a" / "best.pt", collected / "other.pt")
+    # bad input: one line, exit 2
+    for args, needle in ((("visibility", "train", "data", "--pose", "pose.pt", "--out", "x"), "not a visibility dataset"),
+                         (("visibility", "data", "vis", "--out", "y"), "not a collected dataset"),
+                         (("visibility", "data", "data", "--out", "z", "--every", "0"), "--every"),
+                         (("visibility",), "give an action")):
+        proc = cosim(*args, cwd=collected)
+        assert proc.returncode == 2 and needle in proc.stderr and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
