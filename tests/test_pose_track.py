@@ -201,3 +201,13 @@ def test_both_models_keep_a_pose_either_explains_and_reject_a_phantom():
     assert not any(o.measured for o in outs_both)
     assert [(o.x, o.y, o.yaw) for o in outs_both] == [(o.x, o.y, o.yaw) for o in outs_turn]
     assert outs_both[-1].yaw > 1.0 + 0.4  # the turning prediction, not the straight one
+
+
+def test_visibility_needs_the_track():
+    base = {"name": "x", "network": "roundabout", "sensors": {"camera": {"enabled": True, "views": ["policy"]}},
+            "controller": {"type": "policy", "policy": {"pose": "p.pt", "control": "c.pt", "visibility": "v.pt"}}}
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.visibility: needs policy\.track: true"):
+        scenario_from_dict(base)
+    base["controller"]["policy"].update(track=True, track_min_visibility=1.5)
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.track_min_visibility: must be in \[0, 1\]"):
+        scenario_from_dict(base)
