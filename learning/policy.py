@@ -79,12 +79,15 @@ class _PoseRunner:
                                 f"on uint8 {self.shape} (sensors.policy_width_px/policy_height_px)")
         return image
 
-    def __call__(self, image: np.ndarray, v_ref: float, v_ego: float):
-        import torch
-
+    def _fill(self, image: np.ndarray, v_ref: float, v_ego: float) -> None:
         np.copyto(self._image_np[0], image)
         self._speeds_np[0, 0] = v_ref
         self._speeds_np[0, 1] = v_ego
+
+    def __call__(self, image: np.ndarray, v_ref: float, v_ego: float):
+        import torch
+
+        self._fill(image, v_ref, v_ego)
         with torch.inference_mode():
             return self.model(self._image, self._speeds)
 
@@ -92,9 +95,7 @@ class _PoseRunner:
         """(pose, p(visible)): the PoseCNN and a VisibilityHead on one pass of its features."""
         import torch
 
-        np.copyto(self._image_np[0], image)
-        self._speeds_np[0, 0] = v_ref
-        self._speeds_np[0, 1] = v_ego
+        self._fill(image, v_ref, v_ego)
         with torch.inference_mode():
             features = self.model.pooled_features(self._image)
             return self.model.pose_from_features(features, self._speeds), float(torch.sigmoid(head(features))[0])
