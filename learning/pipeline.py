@@ -82,15 +82,7 @@ def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: 
     t0 = time.monotonic()
     views_done = 0
     if todo:
-        if workers == 1 or len(todo) == 1:
-            results = (_augment_shard(*job) for job in todo)
-        else:
-            import multiprocessing
-            from concurrent.futures import ProcessPoolExecutor
-
-            pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
-            results = pool.map(_augment_shard_star, todo)
-        for done, n in enumerate(results, 1):
+        for done, n in enumerate(map_shard_jobs(_augment_shard, todo, workers), 1):
             views_done += n
             if progress:
                 elapsed = time.monotonic() - t0
@@ -114,8 +106,20 @@ def augment_dataset(data_dir, out_dir, method: str = "warp", config=None, seed: 
             "views_per_s_this_run": round(views_done / wall, 1) if views_done and wall > 0 else None}
 
 
-def _augment_shard_star(job):
-    return _augment_shard(*job)
+def map_shard_jobs(func, jobs, workers: int):
+    """func(*job) for each job, in order: here, or in `workers` forked processes (one renderer each)."""
+    if workers == 1 or len(jobs) <= 1:
+        return (func(*job) for job in jobs)
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
+    return pool.map(_call_job, [(func, job) for job in jobs])
+
+
+def _call_job(func_job):
+    func, job = func_job
+    return func(*job)
 
 
 def _augment_shard(source_path: str, target: str, ep: dict, ep_id: int, method: str, cfg, seed: int,

@@ -31,16 +31,9 @@ from typing import Optional, Sequence
 import numpy as np
 
 from cosim.errors import UserError
+from cosim.render.scene import file_sha256  # numpy only: no GL at import
 
 KIND = "cosim-visibility"
-
-
-def file_sha256(path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 # ------------------------------------------------------------------------------------------- data
@@ -74,15 +67,9 @@ def make_visibility_data(data_dir, out_dir, every: int = 2, workers: int = 1, pr
     todo = [j for j in jobs if not Path(j[1]).is_file()]
     t0, done_images = time.monotonic(), 0
     if todo:
-        if workers == 1 or len(todo) == 1:
-            results = (_visibility_shard(*job) for job in todo)
-        else:
-            import multiprocessing
-            from concurrent.futures import ProcessPoolExecutor
+        from .pipeline import map_shard_jobs
 
-            pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork"))
-            results = pool.map(_visibility_shard_star, todo)
-        for done, n in enumerate(results, 1):
+        for done, n in enumerate(map_shard_jobs(_visibility_shard, todo, workers), 1):
             done_images += n
             if progress:
                 elapsed = time.monotonic() - t0
@@ -98,10 +85,6 @@ def make_visibility_data(data_dir, out_dir, every: int = 2, workers: int = 1, pr
     manifest.extra.update(settings, camera=camera, source=str(data_dir.resolve()))
     write_manifest(out_dir, manifest)
     return {"out": str(out_dir), "images": manifest.n, "episodes": len(manifest.episodes)}
-
-
-def _visibility_shard_star(job):
-    return _visibility_shard(*job)
 
 
 def _visibility_shard(source_path: str, target: str, ep: dict, ep_id: int, every: int, camera_dict: dict) -> int:
