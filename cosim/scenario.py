@@ -133,6 +133,9 @@ class PolicyConfig:
     track_motion: Literal["straight", "turning", "both"] = "straight"
     track_turn_window_s: float = 1.0
     track_max_turn_deg: float = 90.0  # the turning prediction's turn since the last kept pose, at most
+    # the predictions' heading: "pose" (the PoseCNN's yaw) or "motion" (the path of the kept positions;
+    # not taken on validation, results/policy_warp/heading_rule.txt)
+    track_heading: Literal["pose", "motion"] = "pose"
     # a VisibilityHead on the PoseCNN's features (learning/visibility.py): a pose it rates below
     # track_min_visibility is no measurement, and the track coasts; empty: every pose is one
     visibility: str = ""

@@ -19,6 +19,10 @@ straight on and loses the target. `PoseTrack` keeps the PoseCNN's pose only wher
   in a U-turn is then predicted to go on turning, out of view, instead of straight on inside it.
   "both": the two predictions side by side; a pose is kept when it lies within `gate_m` of either
   one inside the view, the turning one is given, and the reacquire and coast rules judge by it.
+- `heading` (results/policy_warp/heading_rule.txt): "pose" (the default, shipped) takes the
+  predictions' heading and turn rate from the PoseCNN's yaw; "motion" takes them from the path of the
+  kept positions (a quadratic fit over `turn_window_s`), because at the crop's edge the PoseCNN's yaw
+  of a target turning across the view regresses towards its training mean while its positions hold.
 
 With every PoseCNN pose kept, the output is the PoseCNN's own pose: no smoothing and no lag.
 """
@@ -51,12 +55,13 @@ class TrackedPose:
 
 
 MOTIONS = ("straight", "turning", "both")
+HEADINGS = ("pose", "motion")
 
 
 class PoseTrack:
     def __init__(self, fov_deg: float = 47.0, gate_m: float = 3.0, reacquire_s: float = 0.5,
                  max_coast_s: float = 5.0, motion: str = "straight", turn_window_s: float = 1.0,
-                 max_turn_deg: float = 90.0):
+                 max_turn_deg: float = 90.0, heading: str = "pose"):
         if not 0.0 < fov_deg <= 180.0:
             raise FieldError("track_fov_deg", f"must be in (0, 180], got {fov_deg}")
         if not gate_m > 0.0:
@@ -71,6 +76,8 @@ class PoseTrack:
             raise FieldError("track_turn_window_s", f"must be > 0, got {turn_window_s}")
         if not 0.0 < max_turn_deg <= 360.0:
             raise FieldError("track_max_turn_deg", f"must be in (0, 360], got {max_turn_deg}")
+        if heading not in HEADINGS:
+            raise FieldError("track_heading", f"must be one of {', '.join(HEADINGS)}, got {heading!r}")
         self.fov_rad = math.radians(fov_deg)
         self.gate_m = float(gate_m)
         self.reacquire_s = float(reacquire_s)
@@ -78,6 +85,7 @@ class PoseTrack:
         self.motion = motion
         self.turn_window_s = float(turn_window_s)
         self.max_turn_rad = math.radians(max_turn_deg)
+        self.heading = heading
         self.reset()
 
     def reset(self) -> None:
@@ -88,6 +96,7 @@ class PoseTrack:
         self._coast_s = 0.0
         self._disagree_s = 0.0
         self._headings: deque[tuple[float, float]] = deque()  # (time_s, world yaw) of the kept poses
+        self._points: deque[tuple[float, float, float]] = deque()  # (time_s, world x, y) of the kept poses
         self._rate = 0.0  # rad/s of the turning prediction
         self._turned = 0.0  # rad it has turned since the last kept pose
 
@@ -97,6 +106,7 @@ class PoseTrack:
         mx, my, myaw = (float(v) for v in measured)
         if self._straight is None or self._time_s is None or time_s < self._time_s:  # start, or a new episode
             self._headings.clear()
+            self._points.clear()
             return self._keep(time_s, ego_x, ego_y, ego_yaw, mx, my, myaw, float("nan"))
         dt = time_s - self._time_s
         step = max(float(v_ref), 0.0) * dt
@@ -134,7 +144,12 @@ class PoseTrack:
     def _keep(self, time_s, ego_x, ego_y, ego_yaw, x, y, yaw, bearing_deg) -> TrackedPose:
         if all(math.isfinite(v) for v in (x, y, yaw)):
             self._straight = self._turning = pose_in_world(ego_x, ego_y, ego_yaw, x, y, yaw)
-            if self.motion != "straight":
+            # as validated (heading_rule.txt): with a fit, the yaw slope's headings are not kept
+            fit = self._motion(time_s, *self._straight[:2]) if self.heading == "motion" else None
+            if fit is not None:  # heading and turn rate from the kept positions' path
+                self._straight = self._turning = (self._straight[0], self._straight[1], fit[0])
+                self._rate = fit[1] if self.motion != "straight" else 0.0
+            elif self.motion != "straight":
                 self._rate = self._turn_rate(time_s, self._straight[2])
         self._time_s = time_s if self._straight is not None else None
         self._coast_s = self._disagree_s = 0.0
@@ -154,6 +169,23 @@ class PoseTrack:
         yaw = np.unwrap(np.array([p[1] for p in h]))
         t -= t.mean()
         return float(np.dot(t, yaw - yaw.mean()) / np.dot(t, t))
+
+    def _motion(self, time_s: float, wx: float, wy: float) -> Optional[tuple[float, float]]:
+        """(heading, turn rate) at time_s of a quadratic least-squares fit to the kept world positions over
+        the last turn_window_s; None with under 4 poses, under half a window of them, or under 1 m/s."""
+        p = self._points
+        p.append((time_s, wx, wy))
+        while p and p[0][0] < time_s - self.turn_window_s - 1e-9:
+            p.popleft()
+        if len(p) < 4 or p[-1][0] - p[0][0] < 0.5 * self.turn_window_s - 1e-9:
+            return None
+        a = np.array(p)
+        tau = a[:, 0] - time_s
+        (ax, vx, _), (ay, vy, _) = np.polyfit(tau, a[:, 1:], 2).T
+        speed2 = vx * vx + vy * vy
+        if speed2 < 1.0:
+            return None
+        return float(math.atan2(vy, vx)), float(2.0 * (vx * ay - vy * ax) / speed2)
 
 
 def _advance(world: tuple[float, float, float], step: float, turn: float) -> tuple[float, float, float]:

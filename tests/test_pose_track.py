@@ -211,3 +211,52 @@ def test_visibility_needs_the_track():
     base["controller"]["policy"].update(track=True, track_min_visibility=1.5)
     with pytest.raises(ScenarioError, match=r"controller\.policy\.track_min_visibility: must be in \[0, 1\]"):
         scenario_from_dict(base)
+
+
+def test_the_heading_from_motion_follows_an_arc_that_the_posecnn_yaw_gets_wrong():
+    """The circle of the test above, but the PoseCNN's yaw is stuck at 0 while its positions are exact
+    (at the crop's edge its yaw of a target turning across the view regresses to the training mean).
+    From the positions' path the heading and rate are right, and the held pose follows the circle; from
+    the PoseCNN's yaw the prediction stays in view on the wrong heading, and the nonsense wins after 0.5 s."""
+    ego = (-4.0, 0.0, 0.0)
+    rate, radius = 0.5, 10.0
+
+    def truth(t):
+        a = rate * t
+        return _in_ego(ego, (radius * math.sin(a), radius - radius * math.cos(a), a))
+
+    motion = PoseTrack(motion="both", heading="motion", turn_window_s=1.0, max_turn_deg=90.0)
+    pose = PoseTrack(motion="both", heading="pose", turn_window_s=1.0, max_turn_deg=90.0)
+    last_seen, errs_motion, errs_pose = None, [], []
+    for k in range(80):
+        t = k * DT
+        x, y, yaw = truth(t)
+        visible = abs(math.atan2(y, x)) <= math.radians(47.0)
+        measured = (x, y, 0.0) if visible else (15.0, -3.0, 0.0)
+        a, b = motion.update(t, *ego, measured, v_ref=5.0), pose.update(t, *ego, measured, v_ref=5.0)
+        if visible:
+            assert a.measured and (a.x, a.y, a.yaw) == (x, y, 0.0)  # the PoseCNN's own pose goes to the MLP
+            if k >= 10:  # a quadratic over 1 s of a circle: the rate to a few per cent
+                assert a.turn_rate_radps == pytest.approx(rate, rel=0.1)
+            last_seen = t
+        elif rate * (t - last_seen) <= math.pi / 2:
+            assert not a.measured  # the pose-heading track takes the nonsense after 0.5 s: it predicts in view
+            errs_motion.append(math.hypot(a.x - x, a.y - y))
+            errs_pose.append(math.hypot(b.x - x, b.y - y))
+    assert len(errs_motion) >= 10
+    assert max(errs_motion) < 1.0 and max(errs_pose) > 5.0  # 1 m: the fit's rate is 6 % short after 3 s
+
+
+def test_the_heading_from_motion_falls_back_to_the_posecnn_yaw_for_a_standing_target():
+    track = PoseTrack(motion="both", heading="motion", reacquire_s=60.0)
+    for k in range(12):  # the target stands 12 m ahead, turned 0.3 rad: no path to take a heading from
+        track.update(k * DT, 0.0, 0.0, 0.0, (12.0, 0.0, 0.3), v_ref=0.0)
+    out = track.update(12 * DT, 0.0, 0.0, 0.0, (0.0, 30.0, 0.0), v_ref=0.0)
+    assert not out.measured and out.yaw == pytest.approx(0.3, abs=1e-12)
+    with pytest.raises(FieldError, match="track_heading: must be one of pose, motion"):
+        PoseTrack(heading="path")
+    base = {"name": "x", "network": "roundabout", "sensors": {"camera": {"enabled": True, "views": ["policy"]}},
+            "controller": {"type": "policy", "policy": {"pose": "p.pt", "control": "c.pt", "track": True,
+                                                        "track_heading": "motoin"}}}
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.track_heading"):
+        scenario_from_dict(base)
