@@ -156,14 +156,19 @@ class PoseTrack:
         self._turned = 0.0
         return TrackedPose(x, y, yaw, True, 0.0, bearing_deg, self._rate)
 
+    def _windowed(self, d: deque, item: tuple, min_len: int) -> bool:
+        """Append `item` (time first) and drop what is older than turn_window_s; True when at least
+        `min_len` remain over at least half a window."""
+        d.append(item)
+        while d and d[0][0] < item[0] - self.turn_window_s - 1e-9:
+            d.popleft()
+        return len(d) >= min_len and d[-1][0] - d[0][0] >= 0.5 * self.turn_window_s - 1e-9
+
     def _turn_rate(self, time_s: float, world_yaw: float) -> float:
         """Least-squares slope of the kept headings over the last turn_window_s (0 with under 3 poses
         or under half a window of them)."""
         h = self._headings
-        h.append((time_s, world_yaw))
-        while h and h[0][0] < time_s - self.turn_window_s - 1e-9:
-            h.popleft()
-        if len(h) < 3 or h[-1][0] - h[0][0] < 0.5 * self.turn_window_s - 1e-9:
+        if not self._windowed(h, (time_s, world_yaw), 3):
             return 0.0
         t = np.array([p[0] for p in h])
         yaw = np.unwrap(np.array([p[1] for p in h]))
@@ -174,10 +179,7 @@ class PoseTrack:
         """(heading, turn rate) at time_s of a quadratic least-squares fit to the kept world positions over
         the last turn_window_s; None with under 4 poses, under half a window of them, or under 1 m/s."""
         p = self._points
-        p.append((time_s, wx, wy))
-        while p and p[0][0] < time_s - self.turn_window_s - 1e-9:
-            p.popleft()
-        if len(p) < 4 or p[-1][0] - p[0][0] < 0.5 * self.turn_window_s - 1e-9:
+        if not self._windowed(p, (time_s, wx, wy), 4):
             return None
         a = np.array(p)
         tau = a[:, 0] - time_s
