@@ -82,7 +82,8 @@ class Episode:
     def _context(self, scenario: Scenario) -> BuildContext:
         return BuildContext(model=self.model, step_s=scenario.step_s, seed=scenario.seed, net_path=self.net_path,
                             work_dir=self.work_dir, ego_length_m=scenario.ego.length_m,
-                            ego_width_m=scenario.ego.width_m, video=scenario.output.video)
+                            ego_width_m=scenario.ego.width_m, video=scenario.output.video,
+                            camera=scenario.sensors.camera if scenario.sensors.camera.enabled else None)
 
     def _build_sensors(self) -> None:
         """Sensors that are enabled (the camera also when a video is asked for), built once per seed."""

@@ -33,6 +33,7 @@ class BuildContext:
     ego_length_m: float = 4.7
     ego_width_m: float = 1.9
     video: bool = False  # the camera sensor also writes video.mp4 into work_dir
+    camera: Optional[Any] = None  # sensors.camera (CameraConfig) when enabled: the geometry of its images
 
 
 class Sensor(ABC):

@@ -140,9 +140,16 @@ class PolicyConfig:
     # track_min_visibility is no measurement, and the track coasts; empty: every pose is one
     visibility: str = ""
     track_min_visibility: float = 0.5
+    # Not in the paper: turn the policy crop within the main camera's wider view towards the target, by
+    # up to gaze_max_deg once its bearing passes gaze_deadband_deg (a homography of the main image;
+    # results/policy_warp/gaze_rule.txt); 0: the fixed centre crop, as in the paper
+    gaze_max_deg: float = 0.0
+    gaze_deadband_deg: float = 15.0
 
     def required_views(self) -> tuple[str, ...]:
-        return ("policy",) if self.pose else ()
+        if not self.pose:
+            return ()
+        return ("policy", "main") if self.gaze_max_deg > 0 else ("policy",)
 
     def check_in_use(self) -> None:
         if not self.control:
@@ -151,6 +158,8 @@ class PolicyConfig:
             raise FieldError("track", "needs policy.pose (the PoseCNN): with a perceived pose there is nothing to hold")
         if self.visibility and not self.track:
             raise FieldError("visibility", "needs policy.track: true (a pose it rejects is held by the track)")
+        if self.gaze_max_deg > 0 and not self.pose:
+            raise FieldError("gaze_max_deg", "needs policy.pose (the PoseCNN): the gaze turns its crop")
 
 
 @dataclass(frozen=True)
@@ -778,7 +787,8 @@ FIELD_RANGES: dict[str, dict[str, str]] = {
     "OutputConfig": {"dataset_every_frames": "[1, 100000]"},
     "PolicyConfig": {"track_fov_deg": "(0, 180]", "track_gate_m": "(0, 100]", "track_reacquire_s": "[0, 60]",
                      "track_max_coast_s": "(0, 600]", "track_turn_window_s": "(0, 60]",
-                     "track_max_turn_deg": "(0, 360]", "track_min_visibility": "[0, 1]"},
+                     "track_max_turn_deg": "(0, 360]", "track_min_visibility": "[0, 1]",
+                     "gaze_max_deg": "[0, 90]", "gaze_deadband_deg": "[0, 90)"},
     "MPCConfig": {"trail_spacing_m": "(0, 10]", "trail_lateral_weight": "[0, 1000000]",
                   "relinearise_yaw_rad": "[0, 10]", "horizon_steps": "[1, 100]", "dt_s": "[0.01, 1]",
                   "safe_distance_gain_per_mps": "[0, 10]", "heading_blend": "[0, 10]",

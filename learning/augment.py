@@ -272,6 +272,37 @@ def offset_camera_transforms(mount: Mount, offsets) -> tuple[np.ndarray, np.ndar
     return a, b
 
 
+def gaze_offset(mount: Mount, yaw_rad: float) -> np.ndarray:
+    """The ego offset (dx_m, dy_m, dyaw_rad) that turns the camera by `yaw_rad` (+ left) about its own
+    centre: the camera stays where it is, so the turned view needs no depth (`rotated_crop`)."""
+    px, py = mount.forward_m, mount.left_m
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.array([px - (c * px - s * py), py - (s * px + c * py), float(yaw_rad)])
+
+
+def rotated_crop(image: np.ndarray, intrinsics: Intrinsics, mount: Mount, yaw_rad: float,
+                 crop_px: tuple[int, int], size_px: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """(policy image, ego offset): the centre crop of a camera turned by `yaw_rad` about its own centre,
+    area-resized to `size_px` (width, height), from the main camera's `image` with `intrinsics`.
+
+    The pure-rotation case of the warp, exact without depth: a homography of the main image. At 0 it is
+    `crop_resize`. Where the turned crop reaches past the main image, the border pixels repeat. The
+    offset relabels poses: `relabel(pose_in_ego, offset)` is the pose in the turned view's ego frame.
+    """
+    import cv2
+
+    offset = gaze_offset(mount, yaw_rad)
+    a, _ = offset_camera_transforms(mount, offset[None])
+    x0, y0, cw, ch = centre_crop_box(intrinsics.width_px, intrinsics.height_px, *crop_px)
+    view = intrinsics.crop(x0, y0, cw, ch)
+    h = view.matrix @ a[0] @ np.linalg.inv(intrinsics.matrix)  # main pixel -> view pixel (centres at +0.5)
+    shift = np.array([[1.0, 0.0, -0.5], [0.0, 1.0, -0.5], [0.0, 0.0, 1.0]])  # to OpenCV's integer centres
+    h = shift @ h @ np.linalg.inv(shift)
+    turned = cv2.warpPerspective(np.ascontiguousarray(image), h, (cw, ch), flags=cv2.INTER_LINEAR,
+                                 borderMode=cv2.BORDER_REPLICATE)
+    return cv2.resize(turned, tuple(size_px), interpolation=cv2.INTER_AREA), offset
+
+
 def _check_offsets(offsets) -> np.ndarray:
     o = np.asarray(offsets, dtype=float)
     if o.ndim == 1 and o.shape == (3,):

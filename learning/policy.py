@@ -1,6 +1,7 @@
 """The learned components in the loop (paper Sec. III-C): controllers and a perception over checkpoints.
 
     PolicyController(pose_ckpt, control_ckpt)   policy image -> PoseCNN -> pose -> ControlMLP -> Control
+    Gaze(camera, max_deg)                       the policy crop turned towards the target (not in the paper)
     ControlOnlyController(control_ckpt)         ground-truth relative pose -> ControlMLP -> Control
     PoseCNNPerception(pose_ckpt)                policy image -> PoseCNN -> target_estimate in WORLD
                                                 coordinates (for the MPC, unchanged)
@@ -124,6 +125,43 @@ class _ControlRunner:
             return self.model(pose_t, self._speeds)[0].numpy().astype(np.float64)
 
 
+class Gaze:
+    """Turns the policy crop within the main camera's view towards the target (`controller.policy.gaze_max_deg`).
+
+    Not in the paper. yaw_for(bearing) is 0 within ±deadband of straight ahead and turns by how far past it
+    the bearing is, by at most max_deg; view() cuts that crop out of the main image (`rotated_crop`, a
+    homography: the camera turns about its own centre) and gives the ego offset that relabels its poses.
+    """
+
+    def __init__(self, camera, max_deg: float, deadband_deg: float = 15.0, image_key: str = "main"):
+        from cosim.render.camera import camera_rig
+
+        if camera is None:
+            raise ScenarioError("controller.policy.gaze_max_deg needs the camera (sensors.camera.enabled: true)")
+        if not 0.0 < max_deg <= 90.0 or not 0.0 <= deadband_deg < 90.0:
+            raise ScenarioError(f"gaze: max_deg {max_deg} must be in (0, 90] and deadband_deg {deadband_deg} in [0, 90)")
+        main = camera_rig(camera)["main"]
+        self.intrinsics, self.mount = main.intrinsics, main.mount
+        self.crop_px = tuple(camera.policy_crop_px)
+        self.size_px = (camera.policy_width_px, camera.policy_height_px)
+        self.max_rad, self.deadband_rad = math.radians(max_deg), math.radians(deadband_deg)
+        self.image_key = image_key
+
+    def yaw_for(self, bearing_rad: float) -> float:
+        if not math.isfinite(bearing_rad):
+            return 0.0
+        return math.copysign(min(max(abs(bearing_rad) - self.deadband_rad, 0.0), self.max_rad), bearing_rad)
+
+    def view(self, images: Mapping[str, np.ndarray], yaw_rad: float) -> tuple[np.ndarray, np.ndarray]:
+        from .augment import rotated_crop
+
+        main = images.get(self.image_key) if images else None
+        if main is None:
+            raise ScenarioError(f"controller.policy.gaze_max_deg needs the {self.image_key!r} camera image "
+                                f"(list {self.image_key!r} in sensors.camera.views)")
+        return rotated_crop(main, self.intrinsics, self.mount, yaw_rad, self.crop_px, self.size_px)
+
+
 def _bounds(name: str, b: Sequence[float]) -> tuple[float, float]:
     lo, hi = float(b[0]), float(b[1])
     if not lo < hi:
@@ -177,8 +215,10 @@ class PolicyController(_LearnedController):
     def __init__(self, pose_checkpoint, control_checkpoint, *, throttle_bounds: Sequence[float] = (0.0, 1.0),
                  steer_bounds: Sequence[float] = (-1.0, 1.0), image_key: str = POLICY_IMAGE_KEY,
                  num_threads: Optional[int] = DEFAULT_NUM_THREADS, track: Optional[PoseTrack] = None,
-                 visibility=None, min_visibility: float = 0.5):
+                 visibility=None, min_visibility: float = 0.5, gaze: Optional[Gaze] = None):
         super().__init__(throttle_bounds, steer_bounds)
+        self.gaze = gaze  # None: the fixed centre crop, as in the paper
+        self._last_bearing = math.nan  # of the pose given to the MLP at the step before (for the gaze)
         _set_threads(num_threads)
         self.pose = _PoseRunner(_load(pose_checkpoint, "pose"), image_key)
         self.control = _ControlRunner(_load(control_checkpoint, "control"))
@@ -197,6 +237,7 @@ class PolicyController(_LearnedController):
 
     def reset(self) -> None:
         super().reset()
+        self._last_bearing = math.nan
         if self.track is not None:
             self.track.reset()
 
@@ -210,7 +251,11 @@ class PolicyController(_LearnedController):
 
     def act(self, obs: Observation) -> Control:
         t0 = time.perf_counter()
-        image = self.pose.image_from(obs.images)
+        gaze = self.gaze.yaw_for(self._last_bearing) if self.gaze is not None else 0.0
+        if gaze:
+            image, offset = self.gaze.view(obs.images, gaze)
+        else:
+            image = self.pose.image_from(obs.images)
         v_ref, known = self._v_ref(obs)
         v_ego = float(obs.ego.v)
         visible = None
@@ -220,12 +265,17 @@ class PolicyController(_LearnedController):
             pose_t = self.pose(image, v_ref, v_ego)
         t1 = time.perf_counter()
         pose, mlp_input, tracked = pose_t[0].numpy(), pose_t, None
+        if gaze:  # the turned view's pose, back in the ego frame: T_offset . T_ref^ego'
+            from .augment import unrelabel
+
+            pose = mlp_input = unrelabel(pose.astype(np.float64), offset).astype(np.float32)
         if self.track is not None:
             ego = obs.ego
             measured = pose.tolist() if visible is None or visible >= self.min_visibility else [math.nan] * 3
-            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, measured, v_ref)
+            tracked = self.track.update(obs.time_s, ego.x, ego.y, ego.yaw, measured, v_ref, view_yaw_rad=gaze)
             if not tracked.measured:
                 pose = mlp_input = np.array([tracked.x, tracked.y, tracked.yaw], dtype=np.float32)
+        self._last_bearing = math.atan2(float(pose[1]), float(pose[0]))
         raw = self.control(mlp_input, v_ref, v_ego)
         t2 = time.perf_counter()
         control = self._control(raw)
@@ -240,6 +290,8 @@ class PolicyController(_LearnedController):
                 self._info["track_turn_rate_radps"] = tracked.turn_rate_radps
             if visible is not None:
                 self._info["visibility_p"] = visible
+        if self.gaze is not None:
+            self._info["gaze_deg"] = math.degrees(gaze)
         return control
 
 

@@ -37,6 +37,7 @@ from typing import Optional
 import numpy as np
 
 from cosim.errors import FieldError
+from cosim.geometry import wrap_angle
 
 from .dataset import pose_in_world, target_pose_in_ego
 
@@ -101,8 +102,11 @@ class PoseTrack:
         self._turned = 0.0  # rad it has turned since the last kept pose
 
     def update(self, time_s: float, ego_x: float, ego_y: float, ego_yaw: float,
-               measured: tuple[float, float, float], v_ref: float) -> TrackedPose:
-        """The pose to use at `time_s`, given the PoseCNN's ego-frame pose and the target's speed."""
+               measured: tuple[float, float, float], v_ref: float, view_yaw_rad: float = 0.0) -> TrackedPose:
+        """The pose to use at `time_s`, given the PoseCNN's ego-frame pose and the target's speed.
+
+        view_yaw_rad: where the policy crop looks (ego frame, + left; `controller.policy.gaze_max_deg`):
+        the field of view is ±fov about it."""
         mx, my, myaw = (float(v) for v in measured)
         if self._straight is None or self._time_s is None or time_s < self._time_s:  # start, or a new episode
             self._headings.clear()
@@ -116,7 +120,7 @@ class PoseTrack:
         candidates = {"straight": (self._straight,), "turning": (self._turning,),
                       "both": (self._straight, self._turning)}[self.motion]
         poses = [target_pose_in_ego(ego_x, ego_y, ego_yaw, *w) for w in candidates]
-        in_view = [abs(math.atan2(p[1], p[0])) <= self.fov_rad for p in poses]
+        in_view = [abs(float(wrap_angle(math.atan2(p[1], p[0]) - view_yaw_rad))) <= self.fov_rad for p in poses]
         ex, ey, eyaw = poses[-1]  # the prediction given: the turning one where there is one
         bearing = math.degrees(math.atan2(ey, ex))
         if all(math.isfinite(v) for v in (mx, my, myaw)):

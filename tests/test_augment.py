@@ -15,10 +15,12 @@ from cosim.learning.augment import (
     AugmentConfig,
     WarpConfig,
     bench_warp,
+    gaze_offset,
     offset_camera_transforms,
     offset_vehicle,
     paper_crop_px,
     relabel,
+    rotated_crop,
     sample_offsets,
     synthetic_street,
     unrelabel,
@@ -160,6 +162,37 @@ def test_identity_offset_reproduces_crop_resize_exactly():
     near, near_holes = warp(rgb, depth, K_MAIN, MOUNT, [(1e-9, 0.0, 0.0)])
     assert psnr(near[0], crop_resize(rgb)) > 40.0
     assert near_holes.mean() < 0.005
+
+
+@pytest.mark.parametrize("bearing_deg, yaw_deg", [(40.0, 17.0), (-55.0, -30.0), (10.0, 0.0)])
+def test_a_turned_crop_shows_a_far_stripe_at_bearing_minus_yaw(bearing_deg, yaw_deg):
+    """A vertical stripe at infinity, `bearing_deg` left of the axis in the main image, lies at
+    bearing - yaw in the crop of a camera turned left by yaw."""
+    u = round(K_MAIN.cx - K_MAIN.fx * math.tan(math.radians(bearing_deg)))  # + left: columns to the left
+    rgb, _ = _plane(1e5, stripe_cols=(u - 4, u + 4))  # columns u-4 .. u+3: centred on u (pixel centres)
+    image, offset = rotated_crop(rgb, K_MAIN, MOUNT, math.radians(yaw_deg), (600, 350), (128, 128))
+    expected = K_POLICY.cx - K_POLICY.fx * math.tan(math.atan((K_MAIN.cx - u) / K_MAIN.fx) - math.radians(yaw_deg))
+    assert _stripe_column(image, rows=slice(40, 88)) == pytest.approx(expected, abs=0.15)
+    assert offset.tolist() == pytest.approx([0.0, 0.0, math.radians(yaw_deg)])
+
+
+def test_a_turned_crop_is_the_depth_warp_of_a_turn_about_the_camera():
+    """No depth needed: the homography agrees with the paper's warp of the same offset, on a camera
+    mounted ahead of the ego's centre (where a turn about the camera moves the ego, not the camera)."""
+    mount = Mount(forward_m=1.5, left_m=0.3, height_m=2.3)
+    rgb, depth = synthetic_street(K_MAIN, mount)
+    yaw = math.radians(12.0)
+    offset = gaze_offset(mount, yaw)
+    _, b = offset_camera_transforms(mount, offset[None])
+    assert np.abs(b).max() < 1e-12  # the camera stays where it is
+    turned, got = rotated_crop(rgb, K_MAIN, mount, yaw, (600, 350), (128, 128))
+    assert got.tolist() == pytest.approx(offset.tolist())
+    warped = warp(rgb, depth, K_MAIN, mount, offset[None])
+    seen = ~warped.holes[0]
+    assert seen.mean() > 0.9  # the corners nearest the turn reach above and below the main image
+    diff = np.abs(turned.astype(float) - warped.images[0].astype(float))[seen]
+    assert diff.mean() < 2.0
+    assert (rotated_crop(rgb, K_MAIN, mount, 0.0, (600, 350), (128, 128))[0] == crop_resize(rgb)).all()
 
 
 def test_identity_with_other_crop_and_size():

@@ -429,3 +429,63 @@ def test_a_pose_the_visibility_head_rejects_is_held_by_the_track():
     with pytest.raises(ScenarioError, match="needs controller.policy.track"):
         PolicyController(_FeaturePose([1.0, 0.0, 0.0]), _RecordingControl([0.0, 0.0]), num_threads=None,
                          visibility=_ConstVisibility(0.0))
+
+
+class _ImagePose(_StubPose):
+    """A stub PoseCNN that keeps the images it is given."""
+
+    def forward(self, image, speeds):
+        self.images = getattr(self, "images", []) + [image[0].numpy().copy()]
+        return super().forward(image, speeds)
+
+
+def test_the_gaze_turns_the_crop_towards_the_last_bearing_and_relabels_its_pose_back():
+    from cosim.learning.augment import gaze_offset, relabel, rotated_crop
+    from cosim.learning.policy import Gaze
+    from cosim.render.camera import crop_resize
+    from cosim.scenario import CameraConfig
+
+    camera = CameraConfig(enabled=True, views=("policy", "main"))
+    gaze = Gaze(camera, max_deg=30.0, deadband_deg=15.0)
+    # dead ahead and inside the deadband: the centre crop; past it by d: turned by d, at most 30 deg
+    assert [round(math.degrees(gaze.yaw_for(math.radians(b))), 9) for b in (0, 15, -20, 40, 80, -80)] == \
+        [0.0, 0.0, -5.0, 25.0, 30.0, -30.0]
+    assert gaze.yaw_for(float("nan")) == 0.0
+    main = np.random.default_rng(1).integers(0, 256, (camera.height_px, camera.width_px, 3), dtype=np.uint8)
+    policy = crop_resize(main, *camera.policy_crop_px, size_px=(128, 128))
+    still = EgoState(x=0.0, y=0.0, yaw=0.0, v=0.0)
+    obs = Observation(frame=0, time_s=0.0, ego=still, target_estimate=None, images={"policy": policy, "main": main})
+    truth = np.array([6.0, 8.0, 0.4])  # bearing 53.13 deg: the gaze turns by 30 deg
+    pose, control = _ImagePose(truth.tolist()), _RecordingControl([0.3, 0.0])
+    ctrl = PolicyController(pose, control, num_threads=None, gaze=gaze)
+    ctrl.act(obs)  # no bearing yet: the centre crop, the pose as it is
+    assert (pose.images[0] == policy).all() and ctrl.info()["gaze_deg"] == 0.0
+    offset = gaze_offset(gaze.mount, math.radians(30.0))
+    pose.pose = torch.tensor(relabel(truth, offset)[None], dtype=torch.float32)  # what a right CNN sees turned
+    ctrl.act(obs)
+    assert ctrl.info()["gaze_deg"] == pytest.approx(30.0)
+    assert (pose.images[1] == rotated_crop(main, gaze.intrinsics, gaze.mount, math.radians(30.0),
+                                           camera.policy_crop_px, (128, 128))[0]).all()
+    assert control.poses[-1].flatten().tolist() == pytest.approx(truth.tolist(), abs=1e-5)
+    ctrl.reset()
+    ctrl.act(obs)
+    assert ctrl.info()["gaze_deg"] == 0.0
+    with pytest.raises(UserError, match="'main' camera image"):
+        ctrl.act(Observation(frame=1, time_s=0.1, ego=still, target_estimate=None, images={"policy": policy}))
+    with pytest.raises(ScenarioError, match="needs the camera"):
+        Gaze(None, 30.0)
+
+
+def test_the_gaze_is_checked_in_the_scenario():
+    from cosim.scenario import scenario_from_dict
+
+    policy = {"type": "policy", "policy": {"pose": "p.pt", "control": "c.pt", "gaze_max_deg": 30}}
+    base = {"name": "x", "network": "roundabout", "controller": policy,
+            "sensors": {"camera": {"enabled": True, "views": ["policy", "main"]}}}
+    assert scenario_from_dict(base).controller.params.gaze_max_deg == 30.0
+    with pytest.raises(ScenarioError, match=r"list 'main' in sensors\.camera\.views"):
+        scenario_from_dict({**base, "sensors": {"camera": {"enabled": True, "views": ["policy"]}}})
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.gaze_max_deg: must be in \[0, 90\]"):
+        scenario_from_dict({**base, "controller": {**policy, "policy": {**policy["policy"], "gaze_max_deg": 91}}})
+    with pytest.raises(ScenarioError, match=r"controller\.policy\.gaze_max_deg: needs policy\.pose"):
+        scenario_from_dict({**base, "controller": {**policy, "policy": {"control": "c.pt", "gaze_max_deg": 30}}})

@@ -260,3 +260,17 @@ def test_the_heading_from_motion_falls_back_to_the_posecnn_yaw_for_a_standing_ta
                                                         "track_heading": "motoin"}}}
     with pytest.raises(ScenarioError, match=r"controller\.policy\.track_heading"):
         scenario_from_dict(base)
+
+
+def test_the_field_of_view_turns_with_the_gaze():
+    """A standing target at a bearing of 60 deg: outside the centre crop's ±47 deg, so its poses are
+    not kept; with the crop turned 20 deg towards it, they are."""
+    target = (5.0, 5.0 * math.sqrt(3.0), 0.0)
+    kept = {}
+    for view_deg in (0.0, 20.0, -20.0):
+        track = PoseTrack(fov_deg=47.0)
+        track.update(0.0, 0.0, 0.0, 0.0, target, v_ref=0.0)
+        out = track.update(DT, 0.0, 0.0, 0.0, (5.5, 8.4, 0.1), v_ref=0.0, view_yaw_rad=math.radians(view_deg))
+        kept[view_deg] = out.measured
+        assert out.bearing_deg == pytest.approx(60.0)
+    assert kept == {0.0: False, 20.0: True, -20.0: False}

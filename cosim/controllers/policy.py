@@ -22,9 +22,14 @@ def make_policy(config, context):
             track = PoseTrack(config.track_fov_deg, config.track_gate_m, config.track_reacquire_s,
                               config.track_max_coast_s, config.track_motion, config.track_turn_window_s,
                               config.track_max_turn_deg, config.track_heading)
+        gaze = None
+        if config.gaze_max_deg > 0:
+            from cosim.learning.policy import Gaze
+
+            gaze = Gaze(context.camera, config.gaze_max_deg, config.gaze_deadband_deg)
         return LearnedController(PolicyController(config.pose, config.control, track=track,
                                                   visibility=config.visibility or None,
-                                                  min_visibility=config.track_min_visibility, **bounds))
+                                                  min_visibility=config.track_min_visibility, gaze=gaze, **bounds))
     return LearnedController(ControlOnlyController(config.control, **bounds))
 
 
