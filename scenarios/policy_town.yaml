@@ -15,10 +15,13 @@ controller:
     # sharp turns); chosen on validation seeds, results/policy_warp/README.md
     track: true
     track_motion: both   # constant-heading and turning predictions (results/policy_warp/turn_rule.txt)
+    # not in the paper: turn the crop within the main camera's ±65° towards the target once it is
+    # past 15° (results/policy_warp/gaze_rule.txt); 0 keeps the paper's fixed centre crop
+    gaze_max_deg: 30
 sensors:
   camera:
     enabled: true
-    views: [policy]          # the 128x128 crop the PoseCNN sees
+    views: [policy, main]    # the 128x128 crop the PoseCNN sees, and main for the gaze's turned crops
     policy_from_main: true   # the crop of the main image, area-resized: the look it was trained on
 output:
   video: false

@@ -11,6 +11,7 @@ set:
   controller.policy.pose: ""
   controller.policy.track: false  # nothing to hold: the pose is the ground truth
   sensors.camera.enabled: false
+  controller.policy.gaze_max_deg: 0  # no PoseCNN: no crop to turn
 matrix:
   seed: [3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
 timeout_s: 1800

@@ -10,6 +10,7 @@ set:
   controller.policy.pose: ""
   controller.policy.track: false  # nothing to hold: the pose is the ground truth
   sensors.camera.enabled: false
+  controller.policy.gaze_max_deg: 0  # no PoseCNN: no crop to turn
 matrix:
   network: [roundabout, roundabout2, grid, town, "sumo:A10KW", "sumo:DRT"]
   seed: [0, 1, 2]

@@ -8,6 +8,7 @@ set:
   name: policy_eval_untracked
   duration_s: 100.0
   controller.policy.track: false
+  controller.policy.gaze_max_deg: 0  # the paper's policy: the fixed centre crop, no track
 matrix:
   network: [roundabout, roundabout2, grid, town, "sumo:A10KW", "sumo:DRT"]
   seed: [0, 1, 2]

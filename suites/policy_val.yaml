@@ -8,6 +8,7 @@ base: ../scenarios/policy_town.yaml
 set:
   name: policy_val
   duration_s: 100.0
+  controller.policy.gaze_max_deg: 0  # as run: the gaze came after this round (gaze_rule.txt)
 matrix:
   network: [roundabout, roundabout2, grid, town, "sumo:A10KW"]
   seed: [30, 31, 32]

@@ -8,6 +8,7 @@ base: ../scenarios/policy_town.yaml
 set:
   name: policy_val_a10kw
   duration_s: 100.0
+  controller.policy.gaze_max_deg: 0  # as run: the gaze came after this round (gaze_rule.txt)
 matrix:
   network: ["sumo:A10KW"]
   seed: [33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48]

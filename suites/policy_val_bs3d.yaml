@@ -11,6 +11,7 @@ set:
   name: policy_val_bs3d
   duration_s: 100.0
   network: "sumo:bs3d"
+  controller.policy.gaze_max_deg: 0  # as run: the gaze came after this round (gaze_rule.txt)
 matrix:
   seed: [30, 31, 32, 33, 34, 35, 36, 37]
 timeout_s: 1800

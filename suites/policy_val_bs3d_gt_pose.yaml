@@ -11,6 +11,7 @@ set:
   controller.policy.pose: ""
   controller.policy.track: false  # nothing to hold: the pose is the ground truth
   sensors.camera.enabled: false
+  controller.policy.gaze_max_deg: 0  # no PoseCNN: no crop to turn
 matrix:
   seed: [30, 31, 32, 33, 34, 35, 36, 37]
 timeout_s: 1800

@@ -7,6 +7,7 @@ base: ../scenarios/policy_town.yaml
 set:
   name: policy_val_heading
   duration_s: 100.0
+  controller.policy.gaze_max_deg: 0  # as run: the gaze came after this round (gaze_rule.txt)
 episodes:
   - {network: "sumo:bs3d", seed: 62}
   - {network: "sumo:bs3d", seed: 63}

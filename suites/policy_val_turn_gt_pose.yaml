@@ -9,6 +9,7 @@ set:
   controller.policy.pose: ""
   controller.policy.track: false  # nothing to hold: the pose is the ground truth
   sensors.camera.enabled: false
+  controller.policy.gaze_max_deg: 0  # no PoseCNN: no crop to turn
 episodes:
   - {network: "sumo:bs3d", seed: 38}
   - {network: "sumo:bs3d", seed: 39}

@@ -8,6 +8,7 @@ set:
   duration_s: 100.0
   controller.policy.track_heading: motion
   network: "sumo:DRT"
+  controller.policy.gaze_max_deg: 0  # as run: the gaze came after this round (gaze_rule.txt)
 matrix:
   seed: [3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
 timeout_s: 1800

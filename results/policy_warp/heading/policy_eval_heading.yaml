@@ -7,6 +7,7 @@ set:
   name: policy_eval
   duration_s: 100.0
   controller.policy.track_heading: motion
+  controller.policy.gaze_max_deg: 0  # as run: the gaze came after this round (gaze_rule.txt)
 matrix:
   network: [roundabout, roundabout2, grid, town, "sumo:A10KW", "sumo:DRT"]
   seed: [0, 1, 2]
