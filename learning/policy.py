@@ -454,4 +454,21 @@ def bench_policy_inference(frames: int = 200, backbones: Sequence[str] = ("compa
                          "act_ms_p90": round(float(np.percentile(total, 90)), 3),
                          "cnn_ms_median": round(float(np.median(cnn)), 3),
                          "mlp_ms_median": round(float(np.median(mlp)), 3), "fps": round(1e3 / med, 1)}
+    out["gaze_view_ms_median"] = _bench_gaze_view(rng, frames)
     return out
+
+
+def _bench_gaze_view(rng: np.random.Generator, frames: int) -> float:
+    """Median ms of one turned crop (Gaze.view, 20 deg) of a random 1200x352 main image: what the gaze adds
+    to act() on the steps where it turns."""
+    from cosim.scenario import CameraConfig
+
+    camera = CameraConfig(enabled=True, views=("policy", "main"))
+    gaze = Gaze(camera, 30.0)
+    images = {"main": rng.integers(0, 256, (camera.height_px, camera.width_px, 3), dtype=np.uint8)}
+    times = []
+    for _ in range(frames):
+        t = time.perf_counter()
+        gaze.view(images, math.radians(20.0))
+        times.append((time.perf_counter() - t) * 1e3)
+    return round(float(np.median(times)), 3)

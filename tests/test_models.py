@@ -378,6 +378,7 @@ def test_bench_policy_inference_reports_both_backbones():
     for bb in ("compact", "alexnet"):
         assert out[bb]["act_ms_median"] > 0 and out[bb]["fps"] > 0
         assert out[bb]["cnn_ms_median"] <= out[bb]["act_ms_median"] + 1e-6
+    assert out["gaze_view_ms_median"] > 0
 
 
 class _FeaturePose(_StubPose):

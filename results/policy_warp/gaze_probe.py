@@ -27,7 +27,7 @@ BINS_DEG = ((0, 15), (15, 30), (30, 40), (40, 47), (47, 55), (55, 65), (65, 90),
 def episode(net: str, seed: int, model) -> np.ndarray:
     """(N, 3 + 2 * len(PSI_DEG) * 3): truth, then each turn's pose for the left and the right side."""
     sc = load_scenario("scenarios/policy_town.yaml", {
-        "network": net, "seed": seed, "controller.policy.pose": "", "controller.policy.track": False,
+        "network": net, "seed": seed, "controller.policy.pose": "", "controller.policy.track": False, "controller.policy.gaze_max_deg": 0,
         "sensors.camera.views": ["policy", "main"]})
     cam = sc.sensors.camera
     main = camera_rig(cam)["main"]
