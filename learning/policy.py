@@ -143,6 +143,13 @@ class Gaze:
         main = camera_rig(camera)["main"]
         self.intrinsics, self.mount = main.intrinsics, main.mount
         self.crop_px = tuple(camera.policy_crop_px)
+        # past 90 deg from the main camera's axis a turned crop's rays point behind it, where the
+        # homography would fold in the image's other side
+        k = self.intrinsics
+        half = math.degrees(math.atan(max(k.cx, k.width_px - k.cx) * self.crop_px[0] / k.width_px / k.fx))
+        if max_deg + half >= 90.0:
+            raise ScenarioError(f"controller.policy.gaze_max_deg: {max_deg:g} turns the ±{half:.1f}° policy crop past "
+                                f"90° from the camera's axis; at most {math.floor(90.0 - half - 1e-9):g}")
         self.size_px = (camera.policy_width_px, camera.policy_height_px)
         self.max_rad, self.deadband_rad = math.radians(max_deg), math.radians(deadband_deg)
         self.image_key = image_key

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from cosim.errors import FieldError
-from cosim.render.camera import Intrinsics, Mount, camera_pose_world, crop_resize, policy_intrinsics, world_to_camera_cv
+from cosim.render.camera import (Intrinsics, Mount, camera_pose_world, centre_crop_box, crop_resize, policy_intrinsics,
+                                 world_to_camera_cv)
 from cosim.world import VehicleState
 from cosim.learning.augment import (
     AugmentConfig,
@@ -164,7 +165,8 @@ def test_identity_offset_reproduces_crop_resize_exactly():
     assert near_holes.mean() < 0.005
 
 
-@pytest.mark.parametrize("bearing_deg, yaw_deg", [(40.0, 17.0), (-55.0, -30.0), (10.0, 0.0)])
+@pytest.mark.parametrize("bearing_deg, yaw_deg", [(40.0, 17.0), (-55.0, -30.0), (10.0, 0.0), (62.0, 30.0),
+                                                    (20.0, 30.0)])
 def test_a_turned_crop_shows_a_far_stripe_at_bearing_minus_yaw(bearing_deg, yaw_deg):
     """A vertical stripe at infinity, `bearing_deg` left of the axis in the main image, lies at
     bearing - yaw in the crop of a camera turned left by yaw."""
@@ -174,6 +176,26 @@ def test_a_turned_crop_shows_a_far_stripe_at_bearing_minus_yaw(bearing_deg, yaw_
     expected = K_POLICY.cx - K_POLICY.fx * math.tan(math.atan((K_MAIN.cx - u) / K_MAIN.fx) - math.radians(yaw_deg))
     assert _stripe_column(image, rows=slice(40, 88)) == pytest.approx(expected, abs=0.15)
     assert offset.tolist() == pytest.approx([0.0, 0.0, math.radians(yaw_deg)])
+
+
+@pytest.mark.parametrize("yaw_deg", [30.0, -12.0])
+def test_a_turned_crop_samples_the_main_image_along_each_pixels_ray(yaw_deg):
+    """On a linear ramp (each main pixel holds its own centre's coordinates) bilinear sampling is exact: every
+    pixel of the turned crop, kept at full size, holds the main-image point its ray hits, to 0.05 px."""
+    h, w = K_MAIN.height_px, K_MAIN.width_px
+    u, v = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
+    ramp = np.dstack([u, v, np.zeros_like(u)]).astype(np.float32)
+    out, _ = rotated_crop(ramp, K_MAIN, MOUNT, math.radians(yaw_deg), (600, 350), (600, 350))
+    view = K_MAIN.crop(*centre_crop_box(w, h, 600, 350))
+    x, y = np.meshgrid(np.arange(600) + 0.5, np.arange(350) + 0.5)
+    ray = np.stack([(x - view.cx) / view.fx, (y - view.cy) / view.fy, np.ones_like(x)])
+    c, s = math.cos(math.radians(yaw_deg)), math.sin(math.radians(yaw_deg))
+    # the turned camera's ray in the main camera (x right, y down, z ahead): turning left by yaw
+    main = np.stack([c * ray[0] - s * ray[2], ray[1], s * ray[0] + c * ray[2]])
+    mu, mv = K_MAIN.fx * main[0] / main[2] + K_MAIN.cx, K_MAIN.fy * main[1] / main[2] + K_MAIN.cy
+    inside = (mu > 1) & (mu < w - 1) & (mv > 1) & (mv < h - 1)
+    assert inside.mean() > 0.7
+    assert np.abs(out[..., 0] - mu)[inside].max() < 0.05 and np.abs(out[..., 1] - mv)[inside].max() < 0.05
 
 
 def test_a_turned_crop_is_the_depth_warp_of_a_turn_about_the_camera():

@@ -475,6 +475,38 @@ def test_the_gaze_turns_the_crop_towards_the_last_bearing_and_relabels_its_pose_
         ctrl.act(Observation(frame=1, time_s=0.1, ego=still, target_estimate=None, images={"policy": policy}))
     with pytest.raises(ScenarioError, match="needs the camera"):
         Gaze(None, 30.0)
+    with pytest.raises(ScenarioError, match=r"gaze_max_deg: 44 turns .* past 90° .* at most 43"):
+        Gaze(camera, 44.0)  # its crop's far rays would point behind the main camera
+
+
+def test_the_gaze_turns_the_tracks_field_of_view():
+    """A standing target at 53 deg, outside the centre crop's ±47: only with the crop turned towards it
+    does the track keep the PoseCNN's (slightly different) pose."""
+    from cosim.learning.augment import gaze_offset, relabel
+    from cosim.learning.policy import Gaze
+    from cosim.learning.pose_track import PoseTrack
+    from cosim.scenario import CameraConfig
+
+    camera = CameraConfig(enabled=True, views=("policy", "main"))
+    main = np.zeros((camera.height_px, camera.width_px, 3), np.uint8)
+    policy = np.zeros((128, 128, 3), np.uint8)
+    still = EgoState(x=0.0, y=0.0, yaw=0.0, v=0.0)
+    truth, moved = np.array([6.0, 8.0, 0.4]), np.array([6.5, 8.5, 0.4])
+    kept = {}
+    for max_deg in (30.0, None):
+        gaze = Gaze(camera, max_deg) if max_deg else None
+        pose, control = _ImagePose(truth.tolist()), _RecordingControl([0.0, 0.0])
+        ctrl = PolicyController(pose, control, num_threads=None, gaze=gaze, track=PoseTrack(fov_deg=47.0))
+        for k in range(2):
+            obs = Observation(frame=k, time_s=0.1 * k, ego=still, target_estimate=None,
+                              images={"policy": policy, "main": main})
+            ctrl.act(obs)
+            # the pose the CNN gives next, in the frame of the view it will see
+            offset = gaze_offset(gaze.mount, math.radians(30.0)) if gaze else np.zeros(3)
+            pose.pose = torch.tensor(relabel(moved, offset)[None], dtype=torch.float32)
+        kept[max_deg] = (ctrl.info()["track_measured"], control.poses[-1].flatten().tolist())
+    assert kept[30.0][0] == 1.0 and kept[30.0][1] == pytest.approx(moved.tolist(), abs=1e-5)
+    assert kept[None][0] == 0.0 and kept[None][1] == pytest.approx(truth.tolist(), abs=1e-5)
 
 
 def test_the_gaze_is_checked_in_the_scenario():
