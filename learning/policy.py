@@ -27,6 +27,7 @@ from cosim.ego import Control, EgoState
 from cosim.errors import ScenarioError
 from cosim.world import Observation, VehicleState, WorldSnapshot
 
+from .augment import rotated_crop, unrelabel
 from .dataset import pose_in_world, target_pose_in_ego
 from .pose_track import PoseTrack
 
@@ -140,13 +141,12 @@ class Gaze:
             raise ScenarioError("controller.policy.gaze_max_deg needs the camera (sensors.camera.enabled: true)")
         if not 0.0 < max_deg <= 90.0 or not 0.0 <= deadband_deg < 90.0:
             raise ScenarioError(f"gaze: max_deg {max_deg} must be in (0, 90] and deadband_deg {deadband_deg} in [0, 90)")
-        main = camera_rig(camera)["main"]
-        self.intrinsics, self.mount = main.intrinsics, main.mount
+        rig = camera_rig(camera)
+        self.intrinsics, self.mount = rig["main"].intrinsics, rig["main"].mount
         self.crop_px = tuple(camera.policy_crop_px)
         # past 90 deg from the main camera's axis a turned crop's rays point behind it, where the
         # homography would fold in the image's other side
-        k = self.intrinsics
-        half = math.degrees(math.atan(max(k.cx, k.width_px - k.cx) * self.crop_px[0] / k.width_px / k.fx))
+        half = rig["policy"].intrinsics.horizontal_fov_deg / 2.0
         if max_deg + half >= 90.0:
             raise ScenarioError(f"controller.policy.gaze_max_deg: {max_deg:g} turns the ±{half:.1f}° policy crop past "
                                 f"90° from the camera's axis; at most {math.floor(90.0 - half - 1e-9):g}")
@@ -160,8 +160,6 @@ class Gaze:
         return math.copysign(min(max(abs(bearing_rad) - self.deadband_rad, 0.0), self.max_rad), bearing_rad)
 
     def view(self, images: Mapping[str, np.ndarray], yaw_rad: float) -> tuple[np.ndarray, np.ndarray]:
-        from .augment import rotated_crop
-
         main = images.get(self.image_key) if images else None
         if main is None:
             raise ScenarioError(f"controller.policy.gaze_max_deg needs the {self.image_key!r} camera image "
@@ -273,8 +271,6 @@ class PolicyController(_LearnedController):
         t1 = time.perf_counter()
         pose, mlp_input, tracked = pose_t[0].numpy(), pose_t, None
         if gaze:  # the turned view's pose, back in the ego frame: T_offset . T_ref^ego'
-            from .augment import unrelabel
-
             pose = mlp_input = unrelabel(pose.astype(np.float64), offset).astype(np.float32)
         if self.track is not None:
             ego = obs.ego
